@@ -1,0 +1,25 @@
+"""`citynav bench ...`: benchmarks that print figures (never pass/fail tests)."""
+
+import typer
+
+from cli.common import JsonOption, MapsOption, QuickOption, emit, maps_dir
+
+bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks that print figures.")
+
+
+@bench_app.command("sim")
+def bench_sim(maps: MapsOption = None, quick: QuickOption = False, as_json: JsonOption = False,
+              site: str = typer.Option("default", help="Site to simulate.")) -> None:
+    """Physics real-time factor and LiDAR costs on a site, robot standing."""
+    from bench.sim import run_sim_bench
+
+    emit(run_sim_bench(site, maps_dir(maps), quick=quick), as_json)
+
+
+@bench_app.command("route")
+def bench_route(quick: QuickOption = False, as_json: JsonOption = False,
+                maps: MapsOption = None) -> None:
+    """Route query times on generated street graphs of 1k, 10k and 100k nodes."""
+    from bench.route import run_route_bench
+
+    emit(run_route_bench(quick=quick), as_json)

@@ -1,0 +1,177 @@
+"""World composition: a site's static twin + the robot + pedestrians, in one MuJoCo model.
+
+`build_model(site)` composes with `mujoco.MjSpec` (usable alone or with `mujoco.batch.Batch`);
+`World` runs one simulation: spawn, reset, and physics steps with the actuator model in the
+loop, the pedestrians walking and the LiDARs sweeping.
+"""
+
+import warnings
+from contextlib import contextmanager
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from sim.actuators import ActuatorModel, ActuatorParams
+from sim.pedestrians import Pedestrians
+from sim.robot import constants as rc
+from sim.robot import robot_xml_path
+from sim.sensors import (
+    FRONT_DOME,
+    REAR_DOME,
+    VLP16,
+    LidarScan,
+    LidarSpec,
+    RobotIndex,
+    RotatingLidar,
+)
+from sim.site import Site, SiteError
+
+_WORLD_ONLY = np.array([1, 0, 0, 0, 0, 0], dtype=np.uint8)
+# LiDAR columns are fired every 4th physics step (100 Hz): motion distortion is resolved to
+# 10 ms (2 cm at 2 m/s) while each mj_multiRay call, whose set-up cost grows with the number
+# of geoms, covers 36 deg of the sweep.
+LIDAR_STEP_DIVIDER = 4
+
+
+@contextmanager
+def _quiet_attach():
+    """Silence MuJoCo's expected warnings about attaching the robot without a name prefix
+    and about keeping the site's options (they are set explicitly in `build_spec`)."""
+    previous = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(lambda message: None)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            yield
+    finally:
+        mujoco.set_mju_user_warning(previous)
+
+
+def load_world_spec(path: Path) -> mujoco.MjSpec:
+    """The site's static MJCF, with an error that names the file."""
+    if not path.is_file():
+        raise SiteError(f"{path}: world file not found")
+    try:
+        return mujoco.MjSpec.from_file(str(path))
+    except Exception as err:  # MuJoCo raises ValueError with the parser's message
+        raise SiteError(f"{path}: invalid MJCF: {err}") from err
+
+
+def build_spec(site: Site, with_people: bool = True) -> mujoco.MjSpec:
+    """Site twin + robot (at the origin; `World.reset` places it) + pedestrians."""
+    spec = load_world_spec(site.world_path)
+    spec.option.timestep = rc.PHYSICS_DT
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    robot = mujoco.MjSpec.from_file(robot_xml_path())
+    for key in list(robot.keys):  # the robot's own keyframe does not fit the composed qpos
+        robot.delete(key)
+    with _quiet_attach():  # names stay unprefixed: constants.py holds them as they are
+        spec.worldbody.add_frame().attach_body(robot.body(rc.BASE_BODY), "", "")
+    if with_people:
+        Pedestrians(site.pedestrians).add_to_spec(spec)
+    return spec
+
+
+def build_model(site: Site, with_people: bool = True) -> mujoco.MjModel:
+    try:
+        with _quiet_attach():
+            return build_spec(site, with_people).compile()
+    except SiteError:
+        raise
+    except Exception as err:
+        raise SiteError(f"{site.world_path}: cannot compose with the robot: {err}") from err
+
+
+def ground_height(model: mujoco.MjModel, data: mujoco.MjData, x: float, y: float) -> float:
+    """Height of the static twin under (x, y), 0 where nothing is hit."""
+    geomid = np.zeros(1, dtype=np.int32)
+    top = 100.0
+    dist = mujoco.mj_ray(model, data, np.array([x, y, top]), np.array([0.0, 0.0, -1.0]),
+                         _WORLD_ONLY, 1, -1, geomid)
+    return top - dist if dist >= 0 else 0.0
+
+
+def standing_qpos(model: mujoco.MjModel, index: RobotIndex, x: float, y: float, yaw: float,
+                  ground_z: float) -> np.ndarray:
+    """qpos with the robot standing at the default posture over (x, y), facing yaw."""
+    qpos = model.qpos0.copy()
+    a = index.base_qpos_adr
+    qpos[a:a + 3] = (x, y, ground_z + rc.STANDING_BASE_HEIGHT)
+    qpos[a + 3:a + 7] = (np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2))
+    qpos[index.qpos_adr[:12]] = rc.DEFAULT_LEG_POSITIONS
+    qpos[index.qpos_adr[12:]] = 0.0
+    return qpos
+
+
+class World:
+    """One simulation of a site: physics at 400 Hz with the actuator model in the loop."""
+
+    def __init__(self, site: Site, actuator_params: ActuatorParams | None = None,
+                 lidars: tuple[LidarSpec, ...] = (VLP16, FRONT_DOME, REAR_DOME),
+                 with_people: bool = True, seed: int = 0):
+        self.site = site
+        self.model = build_model(site, with_people)
+        self.data = mujoco.MjData(self.model)
+        self.index = RobotIndex.from_model(self.model)
+        self.actuators = ActuatorModel(1, actuator_params)
+        self.pedestrians = Pedestrians(site.pedestrians if with_people else ())
+        self.pedestrians.bind(self.model)
+        self.lidars = {s.name: RotatingLidar(s, self.model, seed + i)
+                       for i, s in enumerate(lidars)}
+        self.scans: dict[str, LidarScan] = {}  # the latest complete sweep of each LiDAR
+        self.reset()
+
+    def reset(self, x: float | None = None, y: float | None = None,
+              yaw: float | None = None) -> None:
+        """Stand the robot at (x, y, yaw), by default the site's spawn; time back to 0."""
+        spawn = self.site.spawn
+        x = spawn.x if x is None else x
+        y = spawn.y if y is None else y
+        yaw = spawn.yaw if yaw is None else yaw
+        mujoco.mj_resetData(self.model, self.data)
+        mujoco.mj_forward(self.model, self.data)
+        z = ground_height(self.model, self.data, x, y)
+        self.data.qpos[:] = standing_qpos(self.model, self.index, x, y, yaw, z)
+        self.pedestrians.update(self.model, self.data)
+        mujoco.mj_forward(self.model, self.data)
+        self.actuators.reset()
+        for lidar in self.lidars.values():
+            lidar.reset(0.0)
+        self.scans = {}
+        self._physics_steps = 0
+
+    def set_targets(self, leg_positions: np.ndarray, wheel_velocities: np.ndarray) -> None:
+        self.actuators.set_targets(leg_positions, wheel_velocities)
+
+    def step(self, nstep: int = rc.SUBSTEPS_PER_LLC) -> list[LidarScan]:
+        """Advance `nstep` physics steps; returns the LiDAR sweeps completed meanwhile."""
+        model, data, idx = self.model, self.data, self.index
+        done = []
+        for _ in range(nstep):
+            self.pedestrians.update(model, data)
+            q = data.qpos[idx.qpos_adr][None]
+            qd = data.qvel[idx.dof_adr][None]
+            data.ctrl[idx.actuator_ids] = self.actuators.motor_torques(q, qd)[0]
+            data.qfrc_applied[idx.dof_adr] = self.actuators.friction_torques(qd)[0]
+            kinematics_time = data.time
+            mujoco.mj_step(model, data)
+            self._physics_steps += 1
+            if self._physics_steps % LIDAR_STEP_DIVIDER:
+                continue
+            for lidar in self.lidars.values():
+                scan = lidar.update(model, data, kinematics_time)
+                if scan is not None:
+                    self.scans[scan.sensor] = scan
+                    done.append(scan)
+        return done
+
+    @property
+    def base_position(self) -> np.ndarray:
+        a = self.index.base_qpos_adr
+        return self.data.qpos[a:a + 3].copy()
+
+    @property
+    def torques(self) -> np.ndarray:
+        """Motor torques of the last physics step (16,), as joint torque sensors read them."""
+        return self.data.ctrl[self.index.actuator_ids].copy()
