@@ -2,7 +2,7 @@
 
 import typer
 
-from cli.common import JsonOption, MapsOption, QuickOption, emit, maps_dir
+from cli.common import JsonOption, MapsOption, QuickOption, emit, fail, maps_dir
 
 bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks that print figures.")
 
@@ -23,3 +23,31 @@ def bench_route(quick: QuickOption = False, as_json: JsonOption = False,
     from bench.route import run_route_bench
 
     emit(run_route_bench(quick=quick), as_json)
+
+
+@bench_app.command("localization")
+def bench_localization(maps: MapsOption = None, quick: QuickOption = False,
+                       as_json: JsonOption = False,
+                       site: str = typer.Option("default", help="Site to drive through.")) -> None:
+    """Localization against the prescan along a scripted route: ATE, timing, health flags,
+    against odometry alone and plain KISS-ICP; and the elevation map's accuracy."""
+    from bench.localization import run_localization_bench
+    from sim.site import SiteError
+
+    try:
+        emit(run_localization_bench(site, maps_dir(maps), quick=quick), as_json)
+    except SiteError as err:
+        fail(str(err))
+
+
+@bench_app.command("llc")
+def bench_llc(quick: QuickOption = False, as_json: JsonOption = False,
+              controller: str = typer.Option("llc", help="llc (student) or llc-teacher.")) -> None:
+    """Tracking, fall rate, step/slope limits, COT of the trained LLC on held-out terrain."""
+    from bench.llc import run_llc_bench
+    from policies.checkpoints import CheckpointError
+
+    try:
+        emit(run_llc_bench(controller, quick=quick), as_json)
+    except CheckpointError as err:
+        fail(str(err))

@@ -34,10 +34,8 @@ class Pedestrians:
     @staticmethod
     def _polyline(route: PedestrianRoute) -> tuple[np.ndarray, np.ndarray]:
         pts = np.array(route.waypoints, dtype=float)
-        if route.loop:
-            pts = np.vstack([pts, pts[:1]])
-        else:  # walk there and back
-            pts = np.vstack([pts, pts[-2::-1]])
+        # a loop closes on its start; an open route is walked there and back
+        pts = np.vstack([pts, pts[:1]]) if route.loop else np.vstack([pts, pts[-2::-1]])
         seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
         return pts, np.concatenate([[0.0], np.cumsum(seg)])
 

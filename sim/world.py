@@ -32,6 +32,8 @@ _WORLD_ONLY = np.array([1, 0, 0, 0, 0, 0], dtype=np.uint8)
 # 10 ms (2 cm at 2 m/s) while each mj_multiRay call, whose set-up cost grows with the number
 # of geoms, covers 36 deg of the sweep.
 LIDAR_STEP_DIVIDER = 4
+SOLVER_ITERATIONS = 4
+SOLVER_LS_ITERATIONS = 8
 
 
 @contextmanager
@@ -58,11 +60,24 @@ def load_world_spec(path: Path) -> mujoco.MjSpec:
         raise SiteError(f"{path}: invalid MJCF: {err}") from err
 
 
+def configure_physics(spec: mujoco.MjSpec) -> None:
+    """The physics options every citynav model shares (site worlds and training terrains).
+
+    400 Hz, implicit-fast integration, and a Newton solver capped at a few iterations: the
+    contact problems here (wheels and feet on static ground) converge in 2-4 iterations, and
+    the default of 100 only costs time.
+    """
+    spec.option.timestep = rc.PHYSICS_DT
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    spec.option.solver = mujoco.mjtSolver.mjSOL_NEWTON
+    spec.option.iterations = SOLVER_ITERATIONS
+    spec.option.ls_iterations = SOLVER_LS_ITERATIONS
+
+
 def build_spec(site: Site, with_people: bool = True) -> mujoco.MjSpec:
     """Site twin + robot (at the origin; `World.reset` places it) + pedestrians."""
     spec = load_world_spec(site.world_path)
-    spec.option.timestep = rc.PHYSICS_DT
-    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    configure_physics(spec)
     robot = mujoco.MjSpec.from_file(robot_xml_path())
     for key in list(robot.keys):  # the robot's own keyframe does not fit the composed qpos
         robot.delete(key)

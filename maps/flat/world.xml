@@ -8,6 +8,6 @@
   <worldbody>
     <light pos="0 0 30" dir="0 0 -1" directional="true"/>
     <geom name="ground" type="box" size="50 50 0.05" pos="0 0 -0.05" material="paving"
-          friction="0.8 0.02 0.002"/>
+          friction="0.8 0.02 0.002" priority="1"/>
   </worldbody>
 </mujoco>

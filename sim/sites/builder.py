@@ -29,6 +29,9 @@ class Surface:
 
 @dataclass
 class TwinBuilder:
+    """Geoms of the twin get priority 1, so their friction (grass, gravel) is the one used in
+    contacts with the robot instead of MuJoCo's default max of both geoms."""
+
     spec: mujoco.MjSpec = field(default_factory=mujoco.MjSpec)
     surfaces: dict[str, Surface] = field(default_factory=dict)
     count: int = 0
@@ -47,7 +50,7 @@ class TwinBuilder:
         self.spec.worldbody.add_geom(
             name=self._name(name, material), type=BOX, pos=list(map(float, center)),
             size=list(map(float, half_size)), quat=yaw_pitch_quat(yaw, pitch),
-            material=material, friction=list(self.surfaces[material].friction))
+            material=material, friction=list(self.surfaces[material].friction), priority=1)
 
     def slab(self, x0, x1, y0, y1, z_top, material: str, z_bottom: float = -0.2,
              name: str | None = None) -> None:
@@ -61,7 +64,7 @@ class TwinBuilder:
             name=self._name(name, material), type=CYLINDER,
             pos=[float(x), float(y), float(z_bottom + height / 2)],
             size=[float(radius), float(height / 2), 0.0], material=material,
-            friction=list(self.surfaces[material].friction))
+            friction=list(self.surfaces[material].friction), priority=1)
 
     def sphere(self, x, y, z, radius, material: str) -> None:
         self.spec.worldbody.add_geom(name=self._name(None, material), type=SPHERE,

@@ -134,3 +134,20 @@ def test_pedestrian_routes_cross_the_graph(site, graph):
                         for q1, q2 in segments)
         assert crossings >= 1, route.name
         assert 0.5 <= route.speed <= 1.5
+
+
+def test_wheels_feel_the_lower_friction_of_grass(site):
+    from sim.world import World
+
+    world = World(site, lidars=(), with_people=False)
+    world.reset(x=-41.0, y=13.0)  # on the plaza lawn
+    world.step(40)
+    data, model = world.data, world.model
+    wheel_geoms = set(world.index.wheel_geoms.tolist())
+    grass = model.geom("plaza_grass").id
+    frictions = [data.contact.friction[i][0] for i in range(data.ncon)
+                 if {int(data.contact.geom[i][0]), int(data.contact.geom[i][1])}
+                 & wheel_geoms and grass in data.contact.geom[i]]
+    assert len(frictions) >= 4
+    assert frictions == pytest.approx([model.geom_friction[grass][0]] * len(frictions))
+    assert model.geom_friction[grass][0] == pytest.approx(0.45)

@@ -1,0 +1,50 @@
+"""`citynav train llc-teacher | llc-student`: training with progress, checkpoints and resume."""
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from cli.common import JsonOption, emit
+
+train_app = typer.Typer(no_args_is_help=True, help="Train the controllers (long-running).")
+
+RUNS = Path(__file__).resolve().parents[1] / "runs"
+Iterations = Annotated[int | None, typer.Option(help="PPO/DAgger iterations (total).")]
+Envs = Annotated[int, typer.Option("--num-envs", help="Parallel simulations.")]
+Hours = Annotated[float, typer.Option("--max-hours", help="Stop after this wall-clock time.")]
+RunDir = Annotated[Path | None, typer.Option("--run-dir", help="Folder of the training run.")]
+Out = Annotated[Path | None, typer.Option("--out", help="Exported checkpoint path.")]
+Fresh = Annotated[bool, typer.Option("--fresh", help="Do not resume from the run folder.")]
+
+
+@train_app.command("llc-teacher")
+def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: Hours = 2.0,
+                run_dir: RunDir = None, out: Out = None, fresh: Fresh = False,
+                as_json: JsonOption = False) -> None:
+    """Privileged teacher MLP with PPO on the parameterized terrains."""
+    from policies.llc.train import TeacherTrainConfig, train_teacher, with_overrides
+
+    cfg = with_overrides(TeacherTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
+    if iterations is not None:
+        cfg = type(cfg)(**{**cfg.__dict__, "iterations": iterations})
+    emit(train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh), as_json)
+
+
+@train_app.command("llc-student")
+def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: Hours = 2.0,
+                run_dir: RunDir = None, out: Out = None, fresh: Fresh = False,
+                teacher: Annotated[Path | None, typer.Option(help="Teacher checkpoint.")] = None,
+                as_json: JsonOption = False) -> None:
+    """GRU student distilled from the teacher with DAgger on noisy observations."""
+    from policies.llc.train import StudentTrainConfig, train_student, with_overrides
+
+    cfg = with_overrides(StudentTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
+    changes = {}
+    if iterations is not None:
+        changes["iterations"] = iterations
+    if teacher is not None:
+        changes["teacher_checkpoint"] = str(teacher)
+    if changes:
+        cfg = type(cfg)(**{**cfg.__dict__, **changes})
+    emit(train_student(cfg, run_dir or RUNS / "llc_student", out, resume=not fresh), as_json)

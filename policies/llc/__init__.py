@@ -1,0 +1,1 @@
+"""The learned locomotion controller: training environment, rewards, curriculum, training."""

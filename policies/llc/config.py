@@ -1,0 +1,72 @@
+"""Typed configuration of the LLC training environment and its training runs."""
+
+from dataclasses import asdict, dataclass, field
+
+from policies.llc.curriculum import CurriculumConfig
+
+
+@dataclass(frozen=True)
+class RewardScales:
+    """Weights of the reward terms in rewards.py, by the same names."""
+
+    lin_vel_tracking: float = 1.0
+    ang_vel_tracking: float = 0.5
+    base_motion: float = 0.5
+    orientation: float = -1.0
+    base_height: float = -2.0
+    torque: float = 1e-5
+    joint_motion: float = 5e-5
+    action_smoothness: float = 0.1
+    joint_constraint: float = 1.0
+    body_contact: float = 0.5
+    survival: float = 1.0
+
+
+@dataclass(frozen=True)
+class Randomization:
+    friction: tuple[float, float] = (0.4, 1.1)
+    payload_kg: tuple[float, float] = (-3.0, 7.0)
+    coulomb_c1: tuple[float, float] = (0.0, 0.2)  # Nms/rad
+    stick_c2: tuple[float, float] = (0.0, 0.6)  # Nm
+    pd_gain_scale: tuple[float, float] = (0.8, 1.2)
+    latency_steps: tuple[int, int] = (0, 4)  # physics steps, inclusive
+    push_interval_s: float = 6.0
+    push_speed: float = 0.8  # m/s, added to the base velocity
+
+
+@dataclass(frozen=True)
+class ObservationNoise:
+    """Student observation noise (standard deviations)."""
+
+    accel: float = 0.2
+    gyro: float = 0.03
+    joint_position: float = 0.01
+    joint_velocity: float = 0.3
+    wheel_velocity: float = 0.3
+    heights: float = 0.02
+    height_offset: float = 0.02  # per-episode offset of the whole scan (map drift)
+
+
+@dataclass(frozen=True)
+class LLCEnvConfig:
+    num_envs: int = 512
+    episode_s: float = 10.0
+    resample_probability: float = 0.005  # per policy step
+    standing_probability: float = 0.1
+    knee_threshold: float = 0.2  # rad, soft limit distance from straight
+    # Command curriculum: commands are drawn from scale x the full ranges; the scale grows by
+    # a step whenever finished episodes track well on average, and shrinks when they do not.
+    command_scale_start: float = 0.3
+    command_scale_step: float = 0.01
+    command_success_up: float = 0.5
+    command_success_down: float = 0.2
+    terrain_seed: int = 0
+    seed: int = 0
+    num_threads: int = 2
+    rewards: RewardScales = field(default_factory=RewardScales)
+    randomization: Randomization = field(default_factory=Randomization)
+    noise: ObservationNoise = field(default_factory=ObservationNoise)
+    curriculum: CurriculumConfig = field(default_factory=CurriculumConfig)
+
+    def to_dict(self) -> dict:
+        return asdict(self)

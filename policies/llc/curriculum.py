@@ -1,0 +1,64 @@
+"""Terrain-parameter filter of the paper ("Filtering Terrain Parameters", after Lee et al. 2020).
+
+Each tile (terrain type, level) is a terrain parameter c_T. Its fitness is the policy's mean
+success score nu when that lies inside (t_l, t_h), else 0: too easy or too hard parameters are
+not sampled. Unseen levels open once the level below them is no longer too hard, and mastered
+ones keep a small probability so that they are not forgotten. nu = 1 for a step whose velocity
+tracking error is below 20 % of the commanded speed.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class CurriculumConfig:
+    t_low: float = 0.5
+    t_high: float = 0.9
+    ema: float = 0.2  # weight of a new episode in a tile's success estimate
+    mastered_weight: float = 0.1
+    exploration: float = 0.05  # probability of a uniformly drawn open tile
+
+
+class TerrainCurriculum:
+    def __init__(self, num_types: int, num_levels: int, config: CurriculumConfig | None = None,
+                 seed: int = 0):
+        self.cfg = config or CurriculumConfig()
+        self.success = np.full((num_types, num_levels), np.nan)
+        self.rng = np.random.default_rng(seed)
+
+    def open_tiles(self) -> np.ndarray:
+        """Level 0 is always open; level l opens once level l-1 is not too hard."""
+        below_ok = np.nan_to_num(self.success[:, :-1], nan=-1.0) >= self.cfg.t_low
+        return np.concatenate([np.ones((self.success.shape[0], 1), bool), below_ok], axis=1)
+
+    def weights(self) -> np.ndarray:
+        """Sampling weights of every tile: the Minimal-Criterion fitness, with exploration."""
+        s, cfg = self.success, self.cfg
+        inside = (s > cfg.t_low) & (s < cfg.t_high)
+        fitness = np.where(inside, s, 0.0)
+        fresh = self.open_tiles() & np.isnan(s)  # unseen but reachable: try them
+        mastered = np.nan_to_num(s) >= cfg.t_high
+        w = fitness + fresh * 1.0 + mastered * cfg.mastered_weight
+        if w.sum() == 0:  # everything too hard: fall back to the easiest level
+            w[:, 0] = 1.0
+        return w
+
+    def sample(self, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """(types, levels) for n resets."""
+        w = self.weights()
+        open_ = self.open_tiles()
+        p = (1 - self.cfg.exploration) * w / w.sum() + self.cfg.exploration * open_ / open_.sum()
+        flat = self.rng.choice(p.size, size=n, p=p.ravel())
+        return np.unravel_index(flat, p.shape)
+
+    def update(self, types: np.ndarray, levels: np.ndarray, scores: np.ndarray) -> None:
+        """Fold finished episodes' mean success scores into their tiles' estimates."""
+        for t, lvl, score in zip(types, levels, scores, strict=True):
+            old = self.success[t, lvl]
+            self.success[t, lvl] = score if np.isnan(old) else (
+                (1 - self.cfg.ema) * old + self.cfg.ema * score)
+
+    def state(self) -> dict:
+        return {"success": np.nan_to_num(self.success, nan=-1.0).round(3).tolist()}

@@ -1,0 +1,291 @@
+"""LLC training environment: the robot on parameterized terrains, vectorized on
+`mujoco.batch.Batch`, implementing rsl-rl-lib's `VecEnv` contract.
+
+One policy step (50 Hz) = 8 physics steps (400 Hz) with the actuator model of `sim/` in the
+loop and a per-robot command latency. Observations: "teacher" (noiseless proprioception,
+privileged state, heights) and "student" (noisy IMU, encoders, heights), layouts in layout.py.
+"""
+
+import mujoco
+import mujoco.batch
+import numpy as np
+import torch
+from rsl_rl.env import VecEnv
+from tensordict import TensorDict
+
+from policies.llc import layout, observe, rewards
+from policies.llc.config import LLCEnvConfig
+from policies.llc.curriculum import TerrainCurriculum
+from policies.llc.terrain import BORDER, LEVELS, TILE, TYPES, Terrain
+from sim.actuators import NUM_LEG, ActuatorModel
+from sim.robot import constants as rc
+from sim.robot import robot_xml_path
+from sim.world import _quiet_attach, configure_physics, standing_qpos
+
+
+def build_training_model(terrain: Terrain) -> mujoco.MjModel:
+    spec = mujoco.MjSpec()
+    configure_physics(spec)
+    terrain.add_to_spec(spec)
+    robot = mujoco.MjSpec.from_file(robot_xml_path())
+    for key in list(robot.keys):
+        robot.delete(key)
+    with _quiet_attach():
+        spec.worldbody.add_frame().attach_body(robot.body(rc.BASE_BODY), "", "")
+        return spec.compile()
+
+
+class LLCEnv(VecEnv):
+    """Vectorized locomotion training environment (rsl-rl-lib VecEnv)."""
+
+    def __init__(self, cfg: LLCEnvConfig | None = None):
+        self.cfg = cfg or LLCEnvConfig()
+        c = self.cfg
+        self.num_envs = c.num_envs
+        self.num_actions = layout.NUM_ACTIONS
+        self.max_episode_length = int(round(c.episode_s / rc.LLC_DT))
+        self.device = "cpu"
+        self.rng = np.random.default_rng(c.seed)
+        self.terrain = Terrain.generate(c.terrain_seed)
+        self.model = build_training_model(self.terrain)
+        self.rl = observe.RobotLayout.from_model(self.model)
+        self.index = self.rl.index
+        self.batch = mujoco.batch.Batch(self.model, c.num_envs, nthread=c.num_threads,
+                                        persistent=True)
+        b = self.batch
+        self.qpos, self.qvel = b.bind("qpos"), b.bind("qvel")
+        self.ctrl, self.qfrc_applied = b.bind("ctrl"), b.bind("qfrc_applied")
+        self.friction = b.expand("geom_friction")
+        self.body_mass = b.expand("body_mass")
+        self.nominal_base_mass = float(self.model.body_mass[self.index.base_body])
+        self.world_geoms = np.flatnonzero(self.model.geom_bodyid == 0)
+        knees = [rc.LEG_JOINTS.index(f"{leg}_KFE") for leg in rc.LEGS]
+        self.knee_columns = np.array(knees)
+        self.knee_threshold = np.array([-c.knee_threshold if leg[1] == "F" else c.knee_threshold
+                                        for leg in rc.LEGS])
+        self.actuators = ActuatorModel(c.num_envs)
+        self.curriculum = TerrainCurriculum(len(TYPES), LEVELS, c.curriculum, c.seed)
+        n = c.num_envs
+        self.episode_length_buf = torch.zeros(n, dtype=torch.long)
+        self.commands = np.zeros((n, 3))
+        self.actions = np.zeros((n, 16))
+        self.leg_targets = np.tile(rc.DEFAULT_LEG_POSITIONS, (n, 1))
+        self.leg_targets_1 = self.leg_targets.copy()
+        self.leg_targets_2 = self.leg_targets.copy()
+        self.wheel_targets = np.zeros((n, 4))
+        self.latency = np.zeros(n, dtype=int)
+        self.height_offset = np.zeros(n)
+        self.tile = (np.zeros(n, int), np.zeros(n, int))
+        self.success_sum = np.zeros(n)
+        self.push_timer = np.zeros(n)
+        self.qd_legs_prev = np.zeros((n, NUM_LEG))
+        self.command_scale = c.command_scale_start
+        self.positive_power = np.zeros(n)  # W, mean over the last policy step's substeps
+        # Evaluation overrides (bench/llc.py): fixed tiles and commands, no pushes.
+        self.fixed_tiles: tuple[np.ndarray, np.ndarray] | None = None
+        self.fixed_commands: np.ndarray | None = None
+        self._reset_envs(np.arange(n))
+        self._obs = self._observations()
+
+    # --- VecEnv contract -----------------------------------------------------------------
+    def get_observations(self) -> TensorDict:
+        return self._obs
+
+    def step(self, actions: torch.Tensor):
+        c, n, idx = self.cfg, self.num_envs, self.index
+        self.actions = np.clip(actions.detach().cpu().numpy().astype(float), -5.0, 5.0)
+        new_legs, new_wheels = layout.actions_to_targets(self.actions)
+        tau_sq = np.zeros(n)
+        self.positive_power[:] = 0.0
+        for k in range(rc.SUBSTEPS_PER_LLC):
+            # the previous targets hold until each robot's command latency has passed
+            fresh = (k >= self.latency)[:, None]
+            self.actuators.set_targets(np.where(fresh, new_legs, self.leg_targets),
+                                       np.where(fresh, new_wheels, self.wheel_targets))
+            q, qd = self.qpos[:, idx.qpos_adr], self.qvel[:, idx.dof_adr]
+            tau = self.actuators.motor_torques(q, qd)
+            self.ctrl[:, idx.actuator_ids] = tau
+            self.qfrc_applied[:, idx.dof_adr] = self.actuators.friction_torques(qd)
+            self.batch.step(nstep=1)
+            tau_sq += np.sum(tau**2, axis=1) / rc.SUBSTEPS_PER_LLC
+            self.positive_power += np.clip(tau * qd, 0, None).sum(1) / rc.SUBSTEPS_PER_LLC
+        self.leg_targets_2, self.leg_targets_1 = self.leg_targets_1, self.leg_targets
+        self.leg_targets, self.wheel_targets = new_legs, new_wheels
+        self.episode_length_buf += 1
+
+        state = self._state()
+        reward, terms = self._rewards(state, tau_sq)
+        self.success_sum += self._success(state)
+        terminated = state["fallen"]
+        time_out = (self.episode_length_buf.numpy() >= self.max_episode_length) | state[
+            "out_of_bounds"]
+        done = terminated | time_out
+        log = {f"/reward/{k}": float(v.mean()) for k, v in terms.items()}
+        done_ids = np.flatnonzero(done)
+        if len(done_ids):
+            scores = self.success_sum[done_ids] / self.episode_length_buf.numpy()[done_ids]
+            self.curriculum.update(self.tile[0][done_ids], self.tile[1][done_ids], scores)
+            log["/episode/fall_rate"] = float(terminated[done_ids].mean())
+            log["/episode/success"] = float(scores.mean())
+            self._adapt_command_scale(scores)
+            self._reset_envs(done_ids)
+        log["/curriculum/command_scale"] = self.command_scale
+        self._resample_commands(self.rng.random(n) < c.resample_probability)
+        if self.fixed_commands is None:
+            self._push()
+        self.qd_legs_prev = self.qvel[:, idx.dof_adr[:NUM_LEG]].copy()
+        levels = self.curriculum.success
+        log["/curriculum/mean_open_level"] = float(self.curriculum.open_tiles().sum(1).mean())
+        log["/curriculum/tiles_mastered"] = float((np.nan_to_num(levels) >= 0.9).sum())
+        self._obs = self._observations()
+        extras = {"time_outs": torch.as_tensor(time_out & ~terminated), "log": log}
+        return (self._obs, torch.as_tensor(reward, dtype=torch.float32),
+                torch.as_tensor(done), extras)
+
+    # --- state, rewards, observations ----------------------------------------------------
+    def _state(self) -> dict:
+        s = observe.robot_state(self.qpos, self.qvel, self.batch.bind("cfrc_ext"), self.rl,
+                                self.terrain.height)
+        base_xy = self.qpos[:, self.index.base_qpos_adr:self.index.base_qpos_adr + 2]
+        # leaving the terrain (into the outer half of its flat border) ends the episode as a
+        # time-out, not as a failure
+        margin = BORDER / 2
+        s["out_of_bounds"] = ~((base_xy > -margin) & (base_xy < [len(TYPES) * TILE + margin,
+                                                                 LEVELS * TILE + margin])).all(1)
+        return s
+
+    def _rewards(self, s: dict, tau_sq: np.ndarray) -> tuple[np.ndarray, dict]:
+        idx, scales = self.index, self.cfg.rewards
+        qd_legs = self.qvel[:, idx.dof_adr[:NUM_LEG]]
+        q_legs = self.qpos[:, idx.qpos_adr[:NUM_LEG]]
+        terms = {
+            "lin_vel_tracking": rewards.lin_vel_tracking(s["v"][:, :2], self.commands[:, :2]),
+            "ang_vel_tracking": rewards.ang_vel_tracking(s["omega"][:, 2], self.commands[:, 2]),
+            "base_motion": rewards.base_motion(s["v"][:, 2], s["omega"][:, 0], s["omega"][:, 1]),
+            "orientation": rewards.orientation(s["rot"][:, 2, 2]),
+            "base_height": rewards.base_height(s["height"]),
+            "torque": -tau_sq,
+            "joint_motion": rewards.joint_motion(qd_legs, (qd_legs - self.qd_legs_prev)
+                                                 / rc.LLC_DT),
+            "action_smoothness": rewards.action_smoothness(self.leg_targets, self.leg_targets_1,
+                                                           self.leg_targets_2),
+            "joint_constraint": rewards.joint_constraint(q_legs[:, self.knee_columns],
+                                                         self.knee_threshold),
+            "body_contact": rewards.body_contact(s["other_contact"]),
+            "survival": rewards.survival(self.num_envs),
+        }
+        weighted = {k: getattr(scales, k) * v for k, v in terms.items()}
+        return sum(weighted.values()), weighted
+
+    def _success(self, s: dict) -> np.ndarray:
+        """nu: 1 where the velocity tracking error is below 20 % of the command (or 0.1 m/s)."""
+        cmd = self.commands[:, :2]
+        err = np.linalg.norm(s["v"][:, :2] - cmd, axis=1)
+        return (err < np.maximum(0.2 * np.linalg.norm(cmd, axis=1), 0.1)).astype(float)
+
+    def _observations(self) -> TensorDict:
+        idx, noise, rng, n = self.index, self.cfg.noise, self.rng, self.num_envs
+        s = self._state()
+        xpos = self.batch.bind("xpos")
+        heights = observe.height_scan(self.qpos, xpos, self.rl, s["yaw"], self.terrain.height)
+        normals = self.terrain.normal(xpos[:, self.rl.wheel_bodies, :2])
+        teacher = observe.teacher_observation(
+            self.qpos, self.qvel, s, self.rl, heights, normals, self.actions, self.commands,
+            self.friction[:, self.world_geoms[0], 0], self.actuators.c1[:, 0],
+            self.actuators.c2[:, 0])
+
+        def noisy(x, std):
+            return x + rng.normal(0.0, std, x.shape)
+
+        sensordata = self.batch.bind("sensordata")
+        accel = sensordata[:, self.rl.accel_adr:self.rl.accel_adr + 3]
+        gyro = sensordata[:, self.rl.gyro_adr:self.rl.gyro_adr + 3]
+        q, qd = self.qpos[:, idx.qpos_adr], self.qvel[:, idx.dof_adr]
+        joint_noise = np.r_[np.full(NUM_LEG, noise.joint_position), np.zeros(4)]
+        velocity_noise = np.r_[np.full(NUM_LEG, noise.joint_velocity),
+                               np.full(4, noise.wheel_velocity)]
+        student = observe.student_observation(
+            noisy(accel, noise.accel), noisy(gyro, noise.gyro), noisy(q, joint_noise),
+            noisy(qd, velocity_noise), self.actions, self.commands,
+            noisy(heights + self.height_offset[:, None], noise.heights))
+        return TensorDict({"teacher": torch.from_numpy(teacher),
+                           "student": torch.from_numpy(student)}, batch_size=[n])
+
+    def evaluate(self, types: np.ndarray, levels: np.ndarray, commands: np.ndarray | None) -> None:
+        """Reset every robot onto the given tiles, with fixed commands (None: random ones)."""
+        self.fixed_tiles = (np.asarray(types), np.asarray(levels))
+        self.fixed_commands = None if commands is None else np.asarray(commands, float)
+        self._reset_envs(np.arange(self.num_envs))
+        self._obs = self._observations()
+
+    # --- resets, commands, randomization --------------------------------------------------
+    def _reset_envs(self, ids: np.ndarray) -> None:
+        c, r, rng, k = self.cfg, self.cfg.randomization, self.rng, len(ids)
+        if self.fixed_tiles is not None:
+            types, levels = self.fixed_tiles[0][ids], self.fixed_tiles[1][ids]
+        else:
+            types, levels = self.curriculum.sample(k)
+        self.tile[0][ids], self.tile[1][ids] = types, levels
+        centers = self.terrain.tile_center(types, levels) + rng.uniform(-0.3, 0.3, (k, 2))
+        yaws = rng.uniform(-np.pi, np.pi, k)
+        ground = self.terrain.height(centers)
+        self.batch.reset(ids=ids)
+        for j, i in enumerate(ids):
+            self.qpos[i] = standing_qpos(self.model, self.index, *centers[j], yaws[j],
+                                         ground[j] + 0.03)
+        self.qvel[ids] = 0.0
+        self.friction[np.ix_(ids, self.world_geoms)] = rng.uniform(*r.friction, (k, 1, 1)) * [
+            1.0, 0.02 / r.friction[1], 0.002 / r.friction[1]]
+        self.body_mass[ids, self.index.base_body] = self.nominal_base_mass + rng.uniform(
+            *r.payload_kg, k)
+        gains = rng.uniform(*r.pd_gain_scale, (k, 1))
+        base = ActuatorModel(1)
+        self.actuators.kp[ids] = base.kp * gains
+        self.actuators.kd[ids] = base.kd * gains
+        self.actuators.c1[ids] = rng.uniform(*r.coulomb_c1, (k, 1))
+        self.actuators.c2[ids] = rng.uniform(*r.stick_c2, (k, 1))
+        self.latency[ids] = rng.integers(r.latency_steps[0], r.latency_steps[1] + 1, k)
+        self.height_offset[ids] = rng.normal(0.0, c.noise.height_offset, k)
+        self.push_timer[ids] = rng.uniform(0, r.push_interval_s, k)
+        self.leg_targets[ids] = rc.DEFAULT_LEG_POSITIONS
+        self.leg_targets_1[ids] = rc.DEFAULT_LEG_POSITIONS
+        self.leg_targets_2[ids] = rc.DEFAULT_LEG_POSITIONS
+        self.wheel_targets[ids] = 0.0
+        self.actions[ids] = 0.0
+        self.qd_legs_prev[ids] = 0.0
+        self.episode_length_buf[torch.as_tensor(ids)] = 0
+        self.success_sum[ids] = 0.0
+        mask = np.zeros(self.num_envs, bool)
+        mask[ids] = True
+        self._resample_commands(mask)
+        self.batch.forward(ids=ids)
+
+    def _resample_commands(self, mask: np.ndarray) -> None:
+        k = int(mask.sum())
+        if not k:
+            return
+        lo = np.array([v[0] for v in layout.COMMAND_RANGES.values()])
+        hi = np.array([v[1] for v in layout.COMMAND_RANGES.values()])
+        scale = 1.0 if self.fixed_commands is not None else self.command_scale
+        cmd = self.rng.uniform(lo, hi, (k, 3)) * scale
+        cmd[self.rng.random(k) < self.cfg.standing_probability] = 0.0
+        self.commands[mask] = cmd if self.fixed_commands is None else self.fixed_commands[mask]
+
+    def _adapt_command_scale(self, scores: np.ndarray) -> None:
+        """Command curriculum: widen the command ranges while episodes track well."""
+        c = self.cfg
+        if scores.mean() > c.command_success_up:
+            self.command_scale = min(1.0, self.command_scale + c.command_scale_step)
+        elif scores.mean() < c.command_success_down:
+            self.command_scale = max(c.command_scale_start, self.command_scale
+                                     - c.command_scale_step)
+
+    def _push(self) -> None:
+        r = self.cfg.randomization
+        self.push_timer -= rc.LLC_DT
+        due = np.flatnonzero(self.push_timer <= 0)
+        if len(due):
+            d = self.index.base_dof_adr
+            self.qvel[due, d:d + 2] += self.rng.uniform(-r.push_speed, r.push_speed,
+                                                        (len(due), 2))
+            self.push_timer[due] = r.push_interval_s

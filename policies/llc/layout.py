@@ -1,0 +1,80 @@
+"""Observation and action layouts of the LLC, defined once (DESIGN.md, "Policies").
+
+The training environment fills them from simulated ground truth (+ noise for the student);
+the mission runner fills the student's from the IMU, the encoders and the elevation map.
+Heights are `base_z - terrain_z - NOMINAL_BASE_HEIGHT`, clipped to +-1 m, at the points of
+`policies.observations.llc_wheel_scan_offsets` (rings around each wheel, yaw-aligned).
+"""
+
+import numpy as np
+
+from policies.observations import LLC_NUM_WHEELS, LLC_POINTS_PER_WHEEL, layout_metadata
+from sim.robot import constants as rc
+
+NUM_ACTIONS = 16  # 12 leg joint position targets, then 4 wheel velocity targets
+LEG_ACTION_SCALE = 0.5  # rad: target = default + scale * action
+WHEEL_ACTION_SCALE = 20.0  # rad/s per unit action
+NOMINAL_BASE_HEIGHT = 0.56  # m, subtracted from the height scan
+NUM_HEIGHTS = LLC_NUM_WHEELS * LLC_POINTS_PER_WHEEL  # 208
+
+COMMAND_RANGES = {"v_x": (-2.5, 2.5), "v_y": (-1.2, 1.2), "omega_z": (-1.5, 1.5)}
+
+# (name, size) in order; the student's layout is what the robot can measure.
+STUDENT_TERMS = (
+    ("imu_linear_acceleration", 3),  # m/s^2, with gravity, noisy
+    ("imu_angular_velocity", 3),  # rad/s, noisy
+    ("leg_joint_positions", 12),  # rad, minus the default posture
+    ("leg_joint_velocities", 12),  # rad/s
+    ("wheel_velocities", 4),  # rad/s
+    ("previous_actions", NUM_ACTIONS),
+    ("command", 3),  # v_x, v_y, omega_z in the base frame
+    ("heights", NUM_HEIGHTS),
+)
+TEACHER_TERMS = (
+    ("angular_velocity", 3),
+    ("gravity", 3),  # unit gravity vector in the base frame
+    ("leg_joint_positions", 12),
+    ("leg_joint_velocities", 12),
+    ("wheel_velocities", 4),
+    ("previous_actions", NUM_ACTIONS),
+    ("command", 3),
+    ("linear_velocity", 3),  # privileged from here on
+    ("wheel_contacts", 4),
+    ("wheel_contact_forces", 4),  # normal force / body weight
+    ("wheel_terrain_normals", 12),
+    ("ground_friction", 1),
+    ("actuator_friction", 2),  # C1, C2
+    ("heights", NUM_HEIGHTS),
+)
+STUDENT_OBS_DIM = sum(n for _, n in STUDENT_TERMS)
+TEACHER_OBS_DIM = sum(n for _, n in TEACHER_TERMS)
+
+
+def actions_to_targets(actions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(n, 16) policy actions -> (leg position targets (n, 12), wheel velocity targets (n, 4))."""
+    legs = rc.DEFAULT_LEG_POSITIONS + LEG_ACTION_SCALE * actions[:, :12]
+    wheels = WHEEL_ACTION_SCALE * actions[:, 12:]
+    return legs, wheels
+
+
+def concat_terms(terms: tuple, values: dict[str, np.ndarray]) -> np.ndarray:
+    """Concatenate named (n, size) arrays in layout order, checking every size."""
+    parts = []
+    for name, size in terms:
+        v = values[name]
+        if v.shape[-1] != size:
+            raise ValueError(f"observation term {name} has size {v.shape[-1]}, layout says {size}")
+        parts.append(v)
+    return np.concatenate(parts, axis=-1).astype(np.float32)
+
+
+def layout_signature() -> dict:
+    """What a checkpoint must agree with to be loaded (see checkpoints.py)."""
+    return {"student_terms": [list(t) for t in STUDENT_TERMS],
+            "teacher_terms": [list(t) for t in TEACHER_TERMS],
+            "num_actions": NUM_ACTIONS, "leg_action_scale": LEG_ACTION_SCALE,
+            "wheel_action_scale": WHEEL_ACTION_SCALE,
+            "nominal_base_height": NOMINAL_BASE_HEIGHT,
+            "default_leg_positions": rc.DEFAULT_LEG_POSITIONS.tolist(),
+            "command_ranges": {k: list(v) for k, v in COMMAND_RANGES.items()},
+            "height_scan": layout_metadata()}

@@ -1,0 +1,73 @@
+"""LLC reward terms of the paper's Supplementary ("Low-level Policy Rewards", "Regularization
+Rewards"), each a small function of explicit (n, ...) arrays returning (n,) values.
+
+Terms keep the paper's sign convention (penalties are negative or are weighted negatively in
+`RewardScales`); the environment multiplies each by its scale and logs it as reward/<name>.
+"""
+
+import numpy as np
+
+BASE_HEIGHT_TARGET = 0.55  # m
+BASE_HEIGHT_TOLERANCE = 0.05  # m
+
+
+def lin_vel_tracking(v_xy: np.ndarray, v_des: np.ndarray) -> np.ndarray:
+    # Follow the horizontal velocity command; stand still (twice the reward) when it is zero.
+    standing = np.linalg.norm(v_des, axis=1) < 0.05
+    still = 2.0 * np.exp(-2.0 * np.sum(v_xy**2, axis=1))
+    moving = np.exp(-2.0 * np.sum((v_xy - v_des) ** 2, axis=1)) + np.sum(v_des * v_xy, axis=1)
+    return np.where(standing, still, moving)
+
+
+def ang_vel_tracking(omega_z: np.ndarray, omega_des: np.ndarray) -> np.ndarray:
+    # Follow the yaw-rate command.
+    return np.exp(-2.0 * (omega_z - omega_des) ** 2)
+
+
+def base_motion(v_z: np.ndarray, omega_x: np.ndarray, omega_y: np.ndarray) -> np.ndarray:
+    # Penalize base motion the command does not ask for.
+    return -1.25 * v_z**2 - 0.4 * np.abs(omega_x) - 0.4 * np.abs(omega_y)
+
+
+def orientation(r33: np.ndarray) -> np.ndarray:
+    # Squared angle between the world z axis and the base z axis (weighted negatively).
+    return np.arccos(np.clip(r33, -1.0, 1.0)) ** 2
+
+
+def base_height(h_base: np.ndarray) -> np.ndarray:
+    # Distance of the base height from 0.55 m beyond a 5 cm tolerance (weighted negatively).
+    return np.maximum(0.0, np.abs(h_base - BASE_HEIGHT_TARGET) - BASE_HEIGHT_TOLERANCE)
+
+
+def torque(tau: np.ndarray) -> np.ndarray:
+    # Penalize squared joint torques of all 16 joints (tau ~ electric current).
+    return -np.sum(tau**2, axis=1)
+
+
+def joint_motion(qd_legs: np.ndarray, qdd_legs: np.ndarray) -> np.ndarray:
+    # Penalize leg joint velocities and accelerations against vibrations.
+    return -np.sum(qd_legs**2 + 0.01 * qdd_legs**2, axis=1)
+
+
+def action_smoothness(target: np.ndarray, target_1: np.ndarray, target_2: np.ndarray) -> np.ndarray:
+    # Penalize first and second finite differences of the leg joint position targets.
+    return -np.sum((target - target_1) ** 2 + (target - 2 * target_1 + target_2) ** 2, axis=1)
+
+
+def joint_constraint(knee_q: np.ndarray, knee_threshold: np.ndarray) -> np.ndarray:
+    # Soft limit on the knees only, so that they never flip: penalize q beyond the threshold.
+    # Front knees bend negative and flip toward +, hind knees the other way: "beyond" points
+    # toward zero from the threshold's side.
+    sign = -np.sign(knee_threshold)
+    excess = np.clip(sign * (knee_q - knee_threshold), 0.0, None)
+    return -np.sum(excess**2, axis=1)
+
+
+def body_contact(non_wheel_contacts: np.ndarray) -> np.ndarray:
+    # Penalize every body other than the wheels that touches the environment.
+    return -np.sum(non_wheel_contacts, axis=1).astype(float)
+
+
+def survival(n: int) -> np.ndarray:
+    # Densely reward not terminating.
+    return np.ones(n)

@@ -1,0 +1,199 @@
+"""Training of the LLC: the privileged teacher with PPO, then the GRU student by DAgger
+distillation (rsl-rl-lib PPO and Distillation). Progress goes to the log; checkpoints are
+saved periodically in the run folder, training resumes from the last one, and the policy is
+exported to `policies/checkpoints/` with its metadata after every chunk of iterations.
+"""
+
+import glob
+import logging
+import re
+import shlex
+import sys
+import time
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+
+import torch
+from rsl_rl.runners import DistillationRunner, OnPolicyRunner
+
+from policies.checkpoints import CHECKPOINT_DIR, save_checkpoint
+from policies.llc import layout
+from policies.llc.config import LLCEnvConfig
+from policies.llc.env import LLCEnv
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class TeacherTrainConfig:
+    iterations: int = 2000
+    max_wall_s: float = 2 * 3600.0
+    num_steps_per_env: int = 24
+    save_interval: int = 20
+    hidden_dims: tuple[int, ...] = (512, 256, 128)
+    init_std: float = 0.5
+    learning_rate: float = 1e-3
+    num_learning_epochs: int = 5
+    num_mini_batches: int = 4
+    gamma: float = 0.99
+    lam: float = 0.95
+    clip_param: float = 0.2
+    entropy_coef: float = 0.001
+    desired_kl: float = 0.01
+    env: LLCEnvConfig = field(default_factory=LLCEnvConfig)
+
+
+@dataclass(frozen=True)
+class StudentTrainConfig:
+    iterations: int = 500
+    max_wall_s: float = 2 * 3600.0
+    num_steps_per_env: int = 24
+    save_interval: int = 20
+    rnn_hidden_dim: int = 256
+    hidden_dims: tuple[int, ...] = (256, 128)
+    learning_rate: float = 1e-3
+    gradient_length: int = 24
+    num_learning_epochs: int = 1
+    rollout_std: float = 0.05
+    teacher_checkpoint: str = str(CHECKPOINT_DIR / "llc_teacher.pt")
+    env: LLCEnvConfig = field(default_factory=LLCEnvConfig)
+
+
+def teacher_architecture(cfg: TeacherTrainConfig) -> dict:
+    return {"class": "MLPModel", "obs_group": "teacher", "obs_dim": layout.TEACHER_OBS_DIM,
+            "output_dim": layout.NUM_ACTIONS, "hidden_dims": list(cfg.hidden_dims),
+            "activation": "elu", "obs_normalization": True,
+            "distribution": {"class_name": "GaussianDistribution", "init_std": cfg.init_std}}
+
+
+def student_architecture(cfg: StudentTrainConfig) -> dict:
+    return {"class": "RNNModel", "obs_group": "student", "obs_dim": layout.STUDENT_OBS_DIM,
+            "output_dim": layout.NUM_ACTIONS, "hidden_dims": list(cfg.hidden_dims),
+            "activation": "elu", "obs_normalization": True, "rnn_type": "gru",
+            "rnn_hidden_dim": cfg.rnn_hidden_dim, "rnn_num_layers": 1,
+            # DAgger rollouts sample around the student's output with a small fixed std;
+            # inference uses the deterministic output.
+            "distribution": {"class_name": "GaussianDistribution", "init_std": cfg.rollout_std,
+                             "learn_std": False}}
+
+
+def model_kwargs(arch: dict) -> dict:
+    """Keyword arguments of the rsl-rl model class for an architecture record."""
+    kw = {"hidden_dims": arch["hidden_dims"], "activation": arch["activation"],
+          "obs_normalization": arch["obs_normalization"]}
+    if arch.get("distribution"):
+        kw["distribution_cfg"] = dict(arch["distribution"])
+    if arch["class"] == "RNNModel":
+        kw.update(rnn_type=arch["rnn_type"], rnn_hidden_dim=arch["rnn_hidden_dim"],
+                  rnn_num_layers=arch["rnn_num_layers"])
+    return kw
+
+
+def teacher_runner_cfg(cfg: TeacherTrainConfig) -> dict:
+    arch = teacher_architecture(cfg)
+    critic = {"class_name": "MLPModel", **model_kwargs({**arch, "distribution": None})}
+    return {
+        "num_steps_per_env": cfg.num_steps_per_env, "save_interval": cfg.save_interval,
+        "obs_groups": {"actor": ["teacher"], "critic": ["teacher"]},
+        "actor": {"class_name": "MLPModel", **model_kwargs(arch)}, "critic": critic,
+        "algorithm": {"class_name": "PPO", "learning_rate": cfg.learning_rate,
+                      "num_learning_epochs": cfg.num_learning_epochs,
+                      "num_mini_batches": cfg.num_mini_batches, "gamma": cfg.gamma,
+                      "lam": cfg.lam, "clip_param": cfg.clip_param,
+                      "entropy_coef": cfg.entropy_coef, "desired_kl": cfg.desired_kl,
+                      "schedule": "adaptive", "max_grad_norm": 1.0},
+        "logger": "tensorboard", "check_for_nan": True}
+
+
+def student_runner_cfg(cfg: StudentTrainConfig, teacher_arch: dict) -> dict:
+    arch = student_architecture(cfg)
+    return {
+        "num_steps_per_env": cfg.num_steps_per_env, "save_interval": cfg.save_interval,
+        "obs_groups": {"student": ["student"], "teacher": ["teacher"]},
+        "student": {"class_name": "RNNModel", **model_kwargs(arch)},
+        "teacher": {"class_name": "MLPModel", **model_kwargs(teacher_arch)},
+        "algorithm": {"class_name": "Distillation", "learning_rate": cfg.learning_rate,
+                      "gradient_length": cfg.gradient_length,
+                      "num_learning_epochs": cfg.num_learning_epochs, "loss_type": "mse"},
+        "logger": "tensorboard", "check_for_nan": True}
+
+
+def _latest(run_dir: Path) -> Path | None:
+    runs = glob.glob(str(run_dir / "model_*.pt"))
+    return Path(max(runs, key=lambda p: int(re.findall(r"(\d+)\.pt$", p)[0]))) if runs else None
+
+
+def _command_line() -> str:
+    return " ".join(shlex.quote(a) for a in [Path(sys.argv[0]).name, *sys.argv[1:]])
+
+
+def _train(runner, cfg, run_dir: Path, export, resume: bool) -> dict:
+    """Chunks of `save_interval` iterations until done or out of wall-clock; export each."""
+    latest = _latest(run_dir) if resume else None
+    if latest is not None:
+        log.info("resuming from %s", latest)
+        runner.load(str(latest))
+        runner.current_learning_iteration += 1
+    start = time.time()
+    env_steps_per_it = cfg.num_steps_per_env * cfg.env.num_envs
+    while runner.current_learning_iteration < cfg.iterations:
+        chunk = min(cfg.save_interval, cfg.iterations - runner.current_learning_iteration)
+        runner.learn(chunk)
+        runner.current_learning_iteration += 1
+        elapsed = time.time() - start
+        export(runner, {"iterations": runner.current_learning_iteration,
+                        "env_steps": runner.current_learning_iteration * env_steps_per_it,
+                        "wall_clock_s_this_sitting": round(elapsed)})
+        log.info("iteration %d, %.0f s", runner.current_learning_iteration, elapsed)
+        if elapsed > cfg.max_wall_s:
+            log.info("wall-clock budget reached")
+            break
+    return {"iterations": runner.current_learning_iteration, "run_dir": str(run_dir)}
+
+
+def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = None,
+                  resume: bool = True) -> dict:
+    torch.set_num_threads(1)  # both cores step MuJoCo; torch on one thread avoids a 25x slowdown
+    run_dir.mkdir(parents=True, exist_ok=True)
+    env = LLCEnv(cfg.env)
+    runner = OnPolicyRunner(env, teacher_runner_cfg(cfg), log_dir=str(run_dir))
+    out = out or CHECKPOINT_DIR / "llc_teacher.pt"
+    arch = teacher_architecture(cfg)
+
+    def export(r, progress):
+        save_checkpoint(out, r.alg.get_policy().state_dict(), arch, layout.layout_signature(),
+                        {"kind": "llc_teacher", "command": _command_line(),
+                         "config": asdict(cfg), "curriculum": env.curriculum.state(),
+                         **progress})
+
+    return _train(runner, cfg, run_dir, export, resume)
+
+
+def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = None,
+                  resume: bool = True) -> dict:
+    from policies.checkpoints import load_checkpoint
+
+    torch.set_num_threads(1)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    teacher = load_checkpoint(Path(cfg.teacher_checkpoint), layout.layout_signature())
+    env = LLCEnv(cfg.env)
+    runner = DistillationRunner(env, student_runner_cfg(cfg, teacher["architecture"]),
+                                log_dir=str(run_dir))
+    if _latest(run_dir) is None or not resume:
+        runner.alg.load({"actor_state_dict": teacher["state_dict"]}, None, strict=True)
+    out = out or CHECKPOINT_DIR / "llc_student.pt"
+    arch = student_architecture(cfg)
+
+    def export(r, progress):
+        save_checkpoint(out, r.alg.get_policy().state_dict(), arch, layout.layout_signature(),
+                        {"kind": "llc_student", "command": _command_line(),
+                         "config": asdict(cfg), "teacher": cfg.teacher_checkpoint, **progress})
+
+    return _train(runner, cfg, run_dir, export, resume)
+
+
+def with_overrides(cfg, **env_overrides):
+    """A copy of a train config with some environment fields changed."""
+    return replace(cfg, env=replace(cfg.env, **env_overrides))
+
+

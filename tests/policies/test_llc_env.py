@@ -1,0 +1,90 @@
+"""The LLC training environment: contract, shapes, scaling, terrain, curriculum."""
+
+import mujoco
+import numpy as np
+import pytest
+import torch
+
+from policies.llc import layout
+from policies.llc.config import LLCEnvConfig
+from policies.llc.curriculum import CurriculumConfig, TerrainCurriculum
+from policies.llc.env import LLCEnv
+from policies.llc.terrain import LEVELS, TILE, TYPES, Terrain, level_parameter
+from sim.robot import constants as rc
+
+
+@pytest.fixture(scope="module")
+def env():
+    torch.set_num_threads(1)
+    return LLCEnv(LLCEnvConfig(num_envs=8, num_threads=1))
+
+
+def test_reset_and_step_shapes_without_nan(env):
+    obs = env.get_observations()
+    assert obs["teacher"].shape == (8, layout.TEACHER_OBS_DIM)
+    assert obs["student"].shape == (8, layout.STUDENT_OBS_DIM)
+    for _ in range(20):
+        obs, reward, done, extras = env.step(torch.zeros(8, layout.NUM_ACTIONS))
+    assert reward.shape == (8,) and done.shape == (8,)
+    assert not torch.isnan(obs["teacher"]).any() and not torch.isnan(obs["student"]).any()
+    assert "time_outs" in extras and "/reward/survival" in extras["log"]
+    assert env.max_episode_length == 500  # 10 s at 50 Hz
+
+
+def test_standing_on_flat_ground_observes_gravity_and_flat_heights(env):
+    env.evaluate(np.zeros(8, int), np.zeros(8, int), np.zeros((8, 3)))
+    for _ in range(25):
+        obs, *_ = env.step(torch.zeros(8, layout.NUM_ACTIONS))
+    teacher = obs["teacher"].numpy()
+    start = sum(n for name, n in layout.TEACHER_TERMS[:1])
+    gravity = teacher[:, start:start + 3]
+    assert gravity == pytest.approx(np.tile([0, 0, -1.0], (8, 1)), abs=0.05)
+    heights = teacher[:, -layout.NUM_HEIGHTS:]
+    assert np.abs(heights).max() < 0.1  # base ~0.56 m over flat ground
+
+
+def test_action_scaling_to_targets():
+    actions = np.zeros((1, 16))
+    actions[0, 0] = 1.0
+    actions[0, 12:] = 0.5
+    legs, wheels = layout.actions_to_targets(actions)
+    assert legs[0, 0] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[0] + layout.LEG_ACTION_SCALE)
+    assert legs[0, 1:] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[1:])
+    assert wheels[0] == pytest.approx([0.5 * layout.WHEEL_ACTION_SCALE] * 4)
+
+
+def test_terrain_heights_match_the_simulated_geometry(env):
+    data = mujoco.MjData(env.model)
+    mujoco.mj_forward(env.model, data)
+    rng = np.random.default_rng(0)
+    geomid = np.zeros(1, dtype=np.int32)
+    errors = []
+    for x, y in rng.uniform([0.2, 0.2], [len(TYPES) * TILE - 0.2, LEVELS * TILE - 0.2],
+                            (400, 2)):
+        d = mujoco.mj_ray(env.model, data, np.array([x, y, 10.0]), np.array([0, 0, -1.0]),
+                          np.array([1, 0, 0, 0, 0, 0], np.uint8), 1, -1, geomid)
+        errors.append(abs(10.0 - d - env.terrain.height(np.array([x, y]))))
+    assert np.median(errors) < 0.005 and np.percentile(errors, 90) < 0.03
+
+
+def test_tile_parameters_span_the_issue_ranges():
+    assert level_parameter("bumpy", LEVELS - 1) == pytest.approx(0.14)
+    assert level_parameter("slope_up", LEVELS - 1) == pytest.approx(25.0)
+    assert level_parameter("step_up", 0) == pytest.approx(0.05)
+    assert level_parameter("step_down", LEVELS - 1) == pytest.approx(0.40)
+    t = Terrain.generate(0)
+    center = t.tile_center(np.array([TYPES.index("step_down")]), np.array([LEVELS - 1]))[0]
+    assert t.height(center) == pytest.approx(0.40)  # on the platform
+    assert t.height(center + [2.5, 0]) == pytest.approx(0.0)  # past the 1.5 m edge
+
+
+def test_minimal_criterion_filter_keeps_the_learnable_band():
+    cur = TerrainCurriculum(2, 3, CurriculumConfig(t_low=0.5, t_high=0.9, exploration=0.0))
+    cur.update(np.array([0, 1]), np.array([0, 0]), np.array([0.7, 0.95]))
+    w = cur.weights()
+    assert w[0, 0] == pytest.approx(0.7)  # inside (t_l, t_h): fitness = success
+    assert w[1, 0] == pytest.approx(0.1)  # mastered: kept with a small weight
+    assert w[0, 1] == 1.0 and w[1, 1] == 1.0  # opened by a feasible level below, unseen
+    assert w[0, 2] == 0.0  # not open yet
+    cur.update(np.array([0]), np.array([1]), np.array([0.1]))
+    assert cur.weights()[0, 1] == 0.0  # too hard: filtered out

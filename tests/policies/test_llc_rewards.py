@@ -1,0 +1,50 @@
+"""Each LLC reward term against a value computed by hand."""
+
+import numpy as np
+import pytest
+
+from policies.llc import rewards
+
+
+def test_lin_vel_tracking_moving_and_standing():
+    v = np.array([[1.0, 0.0], [0.02, 0.0]])
+    cmd = np.array([[1.5, 0.0], [0.0, 0.0]])
+    out = rewards.lin_vel_tracking(v, cmd)
+    # moving: exp(-2 * 0.5^2) + 1.5 * 1.0 ; standing: 2 exp(-2 * 0.02^2)
+    assert out == pytest.approx([np.exp(-0.5) + 1.5, 2 * np.exp(-2 * 0.0004)])
+
+
+def test_ang_vel_tracking_and_base_motion():
+    assert rewards.ang_vel_tracking(np.array([0.5]), np.array([1.0]))[0] == pytest.approx(
+        np.exp(-0.5))
+    out = rewards.base_motion(np.array([0.2]), np.array([-0.5]), np.array([0.25]))
+    assert out[0] == pytest.approx(-1.25 * 0.04 - 0.4 * 0.5 - 0.4 * 0.25)
+
+
+def test_orientation_and_base_height():
+    tilt = np.radians(30.0)
+    assert rewards.orientation(np.array([np.cos(tilt)]))[0] == pytest.approx(tilt**2)
+    h = rewards.base_height(np.array([0.55, 0.58, 0.65, 0.42]))
+    assert h == pytest.approx([0.0, 0.0, 0.05, 0.08])
+
+
+def test_regularization_terms():
+    assert rewards.torque(np.array([[1.0, 2.0, -3.0]]))[0] == -14.0
+    qd, qdd = np.array([[1.0, -2.0]]), np.array([[10.0, 0.0]])
+    assert rewards.joint_motion(qd, qdd)[0] == pytest.approx(-(1 + 4 + 0.01 * 100))
+    t0, t1, t2 = np.array([[0.3]]), np.array([[0.2]]), np.array([[0.0]])
+    # first difference 0.1, second difference 0.3 - 0.4 + 0.0 = -0.1
+    assert rewards.action_smoothness(t0, t1, t2)[0] == pytest.approx(-(0.01 + 0.01))
+
+
+def test_knee_constraint_only_past_the_threshold():
+    thresholds = np.array([-0.2, 0.2])  # a front knee (bends negative), a hind knee
+    bent = rewards.joint_constraint(np.array([[-1.4, 1.4]]), thresholds)
+    flipping = rewards.joint_constraint(np.array([[0.1, -0.1]]), thresholds)
+    assert bent[0] == 0.0
+    assert flipping[0] == pytest.approx(-(0.3**2 + 0.3**2))
+
+
+def test_body_contact_and_survival():
+    assert rewards.body_contact(np.array([[True, False, True]]))[0] == -2.0
+    assert rewards.survival(3).tolist() == [1.0, 1.0, 1.0]

@@ -1,0 +1,65 @@
+"""Checkpoints (round trip, refusal of a mismatched layout) and two-iteration training runs."""
+
+import json
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import torch
+
+from policies.checkpoints import CheckpointError, load_checkpoint, save_checkpoint
+from policies.llc import layout
+from policies.llc.policy import LLCPolicy
+from policies.llc.train import (
+    StudentTrainConfig,
+    TeacherTrainConfig,
+    train_student,
+    train_teacher,
+    with_overrides,
+)
+
+
+def test_checkpoint_round_trip_and_layout_refusal(tmp_path):
+    weights = {"w": torch.arange(6.0).reshape(2, 3)}
+    path = tmp_path / "p.pt"
+    save_checkpoint(path, weights, {"class": "X"}, {"a": [1, 2], "b": 0.5}, {"kind": "test"})
+    loaded = load_checkpoint(path, {"a": [1, 2], "b": 0.5})
+    assert torch.equal(loaded["state_dict"]["w"], weights["w"])
+    meta = json.loads(path.with_suffix(".json").read_text())
+    assert meta["kind"] == "test" and meta["layout"] == {"a": [1, 2], "b": 0.5}
+    with pytest.raises(CheckpointError, match=r"another observation/action layout: a\.1"):
+        load_checkpoint(path, {"a": [1, 3], "b": 0.5})
+    with pytest.raises(CheckpointError, match="c only in the code"):
+        load_checkpoint(path, {"a": [1, 2], "b": 0.5, "c": 1})
+    with pytest.raises(CheckpointError, match="not found"):
+        load_checkpoint(tmp_path / "none.pt", {})
+    (tmp_path / "junk.pt").write_bytes(b"not a checkpoint")
+    with pytest.raises(CheckpointError, match="junk.pt: not a readable checkpoint"):
+        load_checkpoint(tmp_path / "junk.pt", {})
+
+
+@pytest.mark.slow
+def test_two_iteration_teacher_then_student_training(tmp_path):
+    teacher_cfg = with_overrides(replace(TeacherTrainConfig(), iterations=2, save_interval=1,
+                                         num_steps_per_env=4), num_envs=8, num_threads=1)
+    teacher_out = tmp_path / "llc_teacher.pt"
+    summary = train_teacher(teacher_cfg, tmp_path / "teacher_run", teacher_out)
+    assert summary["iterations"] == 2
+    meta = json.loads(teacher_out.with_suffix(".json").read_text())
+    assert meta["kind"] == "llc_teacher" and meta["env_steps"] == 2 * 4 * 8
+    assert meta["layout"] == json.loads(json.dumps(layout.layout_signature()))
+
+    # resume: a second call continues from the saved run instead of starting over
+    more = replace(teacher_cfg, iterations=3)
+    assert train_teacher(more, tmp_path / "teacher_run", teacher_out)["iterations"] == 3
+
+    student_cfg = with_overrides(replace(StudentTrainConfig(), iterations=2, save_interval=1,
+                                         num_steps_per_env=4, gradient_length=4,
+                                         teacher_checkpoint=str(teacher_out)),
+                                 num_envs=8, num_threads=1)
+    student_out = tmp_path / "llc_student.pt"
+    train_student(student_cfg, tmp_path / "student_run", student_out)
+    policy = LLCPolicy(student_out)
+    assert policy.is_recurrent and policy.group == "student"
+    actions = policy.act(np.zeros((1, layout.STUDENT_OBS_DIM)))
+    assert actions.shape == (1, 16) and np.isfinite(actions).all()
