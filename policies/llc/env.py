@@ -35,6 +35,9 @@ def build_training_model(terrain: Terrain) -> mujoco.MjModel:
         return spec.compile()
 
 
+SUCCESS_FILTER = 0.2  # weight of a new velocity sample in the filtered velocity (50 Hz)
+
+
 class LLCEnv(VecEnv):
     """Vectorized locomotion training environment (rsl-rl-lib VecEnv)."""
 
@@ -77,6 +80,7 @@ class LLCEnv(VecEnv):
         self.height_offset = np.zeros(n)
         self.tile = (np.zeros(n, int), np.zeros(n, int))
         self.success_sum = np.zeros(n)
+        self.v_filtered = np.zeros((n, 2))
         self.push_timer = np.zeros(n)
         self.qd_legs_prev = np.zeros((n, NUM_LEG))
         self.command_scale = c.command_scale_start
@@ -178,9 +182,14 @@ class LLCEnv(VecEnv):
         return sum(weighted.values()), weighted
 
     def _success(self, s: dict) -> np.ndarray:
-        """nu: 1 where the velocity tracking error is below 20 % of the command (or 0.1 m/s)."""
+        """nu: 1 where the velocity tracking error is below 20 % of the command (or 0.1 m/s).
+
+        The velocity is low-passed first (first order, ~1.6 Hz), as the paper filters state
+        measurements, so that vibrations of the base do not count as tracking errors.
+        """
+        self.v_filtered += SUCCESS_FILTER * (s["v"][:, :2] - self.v_filtered)
         cmd = self.commands[:, :2]
-        err = np.linalg.norm(s["v"][:, :2] - cmd, axis=1)
+        err = np.linalg.norm(self.v_filtered - cmd, axis=1)
         return (err < np.maximum(0.2 * np.linalg.norm(cmd, axis=1), 0.1)).astype(float)
 
     def _observations(self) -> TensorDict:
@@ -255,6 +264,7 @@ class LLCEnv(VecEnv):
         self.qd_legs_prev[ids] = 0.0
         self.episode_length_buf[torch.as_tensor(ids)] = 0
         self.success_sum[ids] = 0.0
+        self.v_filtered[ids] = 0.0
         mask = np.zeros(self.num_envs, bool)
         mask[ids] = True
         self._resample_commands(mask)

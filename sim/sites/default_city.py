@@ -182,7 +182,7 @@ class City:
     def terrace(self, ci: int, ri: int) -> None:
         """A 1 m terrace reached by 6 stairs of 16.7 cm and a 15 deg ramp beside them."""
         x0, x1, y0, y1, z = self.block_base(ci, ri)
-        t, g = self.twin, self.graph
+        t = self.twin
         self.building(30.0, x1 - SIDEWALK, y0 + SIDEWALK, y1 - SIDEWALK, z, split_axis=1)
         top = z + 1.0
         t.slab(14.0, 28.0, -12.0, 12.0, top, "stone", z_bottom=z - 0.05, name="terrace")
@@ -190,20 +190,28 @@ class City:
         run = 1.0 / np.tan(np.radians(15.0))
         t.ramp((14.0 - run, 3.5), 0.0, run, 1.0, 3.0, z, "concrete", name="terrace_ramp")
         ring = self.ring(ci, ri)
-        sb, st = g.node(11.4, -4.5, surface="sidewalk"), g.node(15.0, -4.5, surface="stone")
-        rb, rt = g.node(9.6, 3.5, surface="sidewalk"), g.node(15.0, 3.5, surface="stone")
-        cafe = g.goal(21.0, 0.0, "Terrace cafe", surface="stone")
-        g.connect(ring["W"], sb, surface="sidewalk")
-        g.connect(ring["W"], rb, surface="sidewalk")
-        g.connect(sb, st, surface="stairs", step_height_m=round(1.0 / 6, 3))
-        g.connect(rb, rt, surface="ramp", slope_deg=15.0)
-        g.connect(st, cafe, surface="stone")
-        g.connect(rt, cafe, surface="stone")
+        self.stairs_and_ramp_paths(ring["W"], ((11.4, -4.5), (15.0, -4.5)),
+                                   ((9.6, 3.5), (15.0, 3.5)), (21.0, 0.0), "Terrace cafe",
+                                   riser=round(1.0 / 6, 3), slope_deg=15.0)
+
+    def stairs_and_ramp_paths(self, entry: int, stairs, ramp, goal_xy, goal_name: str,
+                              riser: float, slope_deg: float) -> None:
+        """Two ways up from a sidewalk node to a goal: (bottom, top) of stairs and of a ramp."""
+        g = self.graph
+        sb, st = g.node(*stairs[0], surface="sidewalk"), g.node(*stairs[1], surface="stone")
+        rb, rt = g.node(*ramp[0], surface="sidewalk"), g.node(*ramp[1], surface="stone")
+        goal = g.goal(*goal_xy, goal_name, surface="stone")
+        g.connect(entry, sb, surface="sidewalk")
+        g.connect(entry, rb, surface="sidewalk")
+        g.connect(sb, st, surface="stairs", step_height_m=riser)
+        g.connect(rb, rt, surface="ramp", slope_deg=slope_deg)
+        g.connect(st, goal, surface="stone")
+        g.connect(rt, goal, surface="stone")
 
     def podium(self, ci: int, ri: int) -> None:
         """A post office on a 0.85 m podium: 5 stairs of 17 cm and an 18 deg ramp."""
         x0, x1, y0, y1, z = self.block_base(ci, ri)
-        t, g = self.twin, self.graph
+        t = self.twin
         self.building(x0 + SIDEWALK, x1 - SIDEWALK, y0 + SIDEWALK, -45.0, z)
         top = z + 0.85
         t.slab(-40.0, -15.0, -45.0, -40.0, top, "stone", z_bottom=z - 0.05, name="podium")
@@ -213,15 +221,9 @@ class City:
         t.ramp((-22.5, -40.0 + run), -np.pi / 2, run, 0.85, 3.0, z, "concrete",
                name="podium_ramp")
         ring = self.ring(ci, ri)
-        sb, st = g.node(-30.0, -37.6, surface="sidewalk"), g.node(-30.0, -41.5, surface="stone")
-        rb, rt = g.node(-22.5, -36.6, surface="sidewalk"), g.node(-22.5, -41.5, surface="stone")
-        office = g.goal(-27.5, -43.0, "Post office", surface="stone")
-        g.connect(ring["N"], sb, surface="sidewalk")
-        g.connect(ring["N"], rb, surface="sidewalk")
-        g.connect(sb, st, surface="stairs", step_height_m=0.17)
-        g.connect(rb, rt, surface="ramp", slope_deg=18.0)
-        g.connect(st, office, surface="stone")
-        g.connect(rt, office, surface="stone")
+        self.stairs_and_ramp_paths(ring["N"], ((-30.0, -37.6), (-30.0, -41.5)),
+                                   ((-22.5, -36.6), (-22.5, -41.5)), (-27.5, -43.0),
+                                   "Post office", riser=0.17, slope_deg=18.0)
 
     def arcade(self, ci: int, ri: int) -> None:
         """A 30 m long, 2.5 m wide covered passage between smooth walls."""

@@ -51,4 +51,8 @@ class NavGraphBuilder:
                 "features": features}
 
     def write(self, path: Path) -> None:
-        path.write_text(json.dumps(self.to_geojson(), indent=1) + "\n")
+        """One feature per line, the layout the service writes back (app/autonomy/graph.py)."""
+        doc = self.to_geojson()
+        head = json.dumps({k: v for k, v in doc.items() if k != "features"})[:-1]
+        rows = ",\n".join(json.dumps(f) for f in doc["features"])
+        path.write_text(f'{head}, "features": [\n{rows}\n]}}\n')

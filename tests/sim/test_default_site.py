@@ -6,8 +6,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from sim.sites import default_city
 from sim.site import load_site
+from sim.sites import default_city
 from sim.world import build_model
 
 _WORLD = np.array([1, 0, 0, 0, 0, 0], dtype=np.uint8)
@@ -110,7 +110,8 @@ def test_features_of_an_urban_delivery_area(model_data, site):
                         ("hill_20deg", 20)):
         normal = data.geom_xmat[model.geom(name).id].reshape(3, 3)[:, 2]
         assert np.degrees(np.arccos(normal[2])) == pytest.approx(slope, abs=0.01)
-    assert sum(model.geom(i).name.startswith("terrace_stairs_step") for i in range(model.ngeom)) == 6
+    steps = [model.geom(i).name for i in range(model.ngeom)]
+    assert sum(name.startswith("terrace_stairs_step") for name in steps) == 6
     # Lower friction on grass and gravel.
     assert model.geom("plaza_grass").friction[0] < model.geom("ground").friction[0]
     assert model.geom("plaza_gravel").friction[0] < model.geom("ground").friction[0]
@@ -130,7 +131,7 @@ def test_pedestrian_routes_cross_the_graph(site, graph):
     segments = [(xy[e["startid"]], xy[e["endid"]]) for e in edges[::2]]
     for route in site.pedestrians:
         wp = np.array(route.waypoints + ((route.waypoints[0],) if route.loop else ()))
-        crossings = sum(_crosses(a, b, q1, q2) for a, b in zip(wp, wp[1:])
+        crossings = sum(_crosses(a, b, q1, q2) for a, b in zip(wp, wp[1:], strict=False)
                         for q1, q2 in segments)
         assert crossings >= 1, route.name
         assert 0.5 <= route.speed <= 1.5

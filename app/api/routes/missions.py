@@ -1,0 +1,66 @@
+"""Missions: an ordered list of goals, stored as queued until the runner executes them."""
+
+import math
+from typing import Annotated
+
+from fastapi import APIRouter, HTTPException, Query, status
+
+from app.deps import GraphsDep, MissionId, MissionsDep, StoreDep
+from app.mission_states import MissionState
+from app.schemas import EventOut, GoalsAdd, MissionCreate, MissionOut, MissionsOut, TelemetryOut
+
+router = APIRouter(prefix="/missions", tags=["missions"])
+
+
+@router.post("", response_model=MissionOut, status_code=status.HTTP_201_CREATED)
+def create_mission(missions: MissionsDep, graphs: GraphsDep, body: MissionCreate) -> MissionOut:
+    """Goals are node ids, map points or lat/lon; each is snapped and the route planned."""
+    if body.site not in graphs.site_names():
+        raise HTTPException(404, f"no site {body.site!r}")
+    goals = [g.model_dump() for g in body.goals]
+    return MissionOut.of(missions.create(body.site, goals))
+
+
+@router.get("", response_model=MissionsOut)
+def list_missions(store: StoreDep, site: str | None = None, state: MissionState | None = None,
+                  limit: Annotated[int, Query(ge=1, le=500)] = 50,
+                  offset: Annotated[int, Query(ge=0, le=10**9)] = 0) -> MissionsOut:
+    """Newest first."""
+    found, count = store.list_missions(site, state, limit, offset)
+    return MissionsOut(data=[MissionOut.of(m) for m in found], count=count)
+
+
+@router.get("/{mission_id}", response_model=MissionOut)
+def get_mission(missions: MissionsDep, mission_id: MissionId) -> MissionOut:
+    return MissionOut.of(missions.get(mission_id))
+
+
+@router.post("/{mission_id}/goals", response_model=MissionOut)
+def add_goals(missions: MissionsDep, mission_id: MissionId, body: GoalsAdd) -> MissionOut:
+    """Append goals to a queued mission."""
+    return MissionOut.of(missions.add_goals(mission_id, [g.model_dump() for g in body.goals]))
+
+
+@router.post("/{mission_id}/cancel", response_model=MissionOut)
+def cancel_mission(missions: MissionsDep, mission_id: MissionId) -> MissionOut:
+    return MissionOut.of(missions.cancel(mission_id))
+
+
+@router.get("/{mission_id}/events", response_model=list[EventOut])
+def mission_events(missions: MissionsDep, store: StoreDep, mission_id: MissionId,
+                   after: Annotated[int, Query(ge=0, le=2**62)] = 0,
+                   limit: Annotated[int, Query(ge=1, le=5000)] = 1000) -> list[EventOut]:
+    """Events in order; `after` gives only those after an event id (for polling)."""
+    missions.get(mission_id)
+    return [EventOut.of(e) for e in store.events(mission_id, after, limit)]
+
+
+@router.get("/{mission_id}/telemetry", response_model=TelemetryOut)
+def mission_telemetry(missions: MissionsDep, store: StoreDep, mission_id: MissionId,
+                      max_rows: Annotated[int, Query(ge=1, le=100_000)] = 5000) -> TelemetryOut:
+    """Recorded telemetry (time first), thinned evenly to at most `max_rows` rows."""
+    missions.get(mission_id)
+    columns, rows = store.telemetry(mission_id)
+    step = max(1, -(-len(rows) // max_rows))
+    thinned = [[v if math.isfinite(v) else None for v in row] for row in rows[::step].tolist()]
+    return TelemetryOut(columns=columns, rows=thinned, count=len(rows))

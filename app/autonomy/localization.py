@@ -1,0 +1,396 @@
+"""LiDAR localization against the prescan, on KISS-ICP, with a health signal.
+
+Per scan (`Localizer.update`): prior = last estimate x odometry increment; deskew the sweep
+with the odometry motion (`kiss_icp.preprocess`); downsample; register against the prescan
+(`kiss_icp.registration`, the prescan loaded once into a `VoxelHashMap` and never updated);
+judge the result (`assess`): inlier fitness, point-to-plane RMSE, and degeneracy, the smallest
+eigenvalue of the translation block of the point-to-plane Hessian per inlier, computed with
+the prescan's normals (about 0.24 in open streets, 0.03 in a 2 m corridor).
+
+Statuses: OK; DEGENERATE(direction): the scan barely constrains the position along
+`direction`, so that component comes mostly from odometry (a scalar Kalman update weighing the
+odometry's uncertainty against the scan's information along it) and the others from the scan;
+LOST after
+`max_rejections` scans in a row were rejected (too large a correction, too few inliers), after
+which every scan tries registrations on a grid around the dead-reckoned pose until one fits.
+"""
+
+import enum
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from kiss_icp.mapping import VoxelHashMap
+from kiss_icp.preprocess import Preprocessor
+from kiss_icp.registration import Registration
+from kiss_icp.voxelization import voxel_down_sample
+from pydantic import BaseModel
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+
+from app.autonomy.odometry import OdometryIncrement, se3
+
+
+class LocalizerConfig(BaseModel):
+    map_sample: float = 0.2
+    """m: the prescan becomes one point per voxel of this size (the centroid, with a normal)."""
+    map_voxel_size: float = 0.5
+    """m: voxel of the KISS-ICP map (correspondences are searched in the 27 around a point)."""
+    max_points_per_voxel: int = 12
+    scan_voxel_size: float = 0.6
+    """m: each scan is thinned to one point per voxel of this size before registration."""
+    min_range: float = 0.6
+    max_range: float = 60.0
+    max_iterations: int = 5
+    """KISS-ICP iterations per scan (the odometry prior is close; refinement follows)."""
+    convergence: float = 1e-3
+    threads: int = 1
+    max_correspondence: float = 0.6
+    """m: correspondences farther than this are ignored while tracking."""
+    kernel: float = 0.15
+    """m: scale of the robust (Geman-McClure) kernel while tracking."""
+    refine_iterations: int = 2
+    """point-to-plane Gauss-Newton steps after KISS-ICP."""
+    refine_distance: float = 0.3
+    refine_kernel: float = 0.1
+    inlier_distance: float = 0.2
+    """m: a scan point within this of the prescan surface counts as an inlier."""
+    min_fitness: float = 0.6
+    fitness_drop: float = 0.8
+    """a scan is rejected when its fitness falls below this fraction of the recent average."""
+    degeneracy_threshold: float = 0.1
+    independent_fraction: float = 0.05
+    """share of the scan's planar inliers counted as independent measurements when weighing
+    the scan against odometry along a weak direction (residuals are correlated)."""
+    fix_std: float = 0.01
+    """m: position uncertainty after a well-constrained scan."""
+    max_correction_m: float = 0.3
+    """m: largest correction of the odometry prior accepted from one scan."""
+    max_correction_deg: float = 3.0
+    max_rejections: int = 5
+    reloc_radius: float = 3.0
+    reloc_step: float = 1.0
+    reloc_yaw_deg: float = 45.0
+    reloc_yaw_step_deg: float = 15.0
+    reloc_refine: int = 6
+    """candidates of the grid (best coarse fitness first) refined by a full registration."""
+    reloc_min_fitness: float = 0.6
+
+
+class Status(enum.StrEnum):
+    OK = "OK"
+    DEGENERATE = "DEGENERATE"
+    LOST = "LOST"
+
+
+@dataclass(frozen=True)
+class Health:
+    fitness: float
+    """fraction of the scan points within `inlier_distance` of the prescan."""
+    rmse: float
+    """m: point-to-plane RMSE of the inliers."""
+    degeneracy: float
+    """smallest eigenvalue of sum(n n^T) / inliers on planar prescan points (0: unconstrained
+    along `direction`, 1/3: equally constrained in every direction)."""
+    direction: np.ndarray
+    """(3,) map-frame direction of that eigenvalue: the least constrained direction."""
+    inliers: int
+    information: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
+    """(3, 3) sum of n n^T over the planar inliers: the translation block of the
+    point-to-plane Hessian (per unit residual variance)."""
+
+
+@dataclass(frozen=True)
+class Estimate:
+    pose: np.ndarray
+    """(4, 4) base pose in the map frame (map <- base)."""
+    status: Status
+    health: Health
+    accepted: bool
+    """False when the scan was rejected and the pose comes from odometry alone."""
+    relocalized: bool = False
+    ms: float = 0.0
+
+    @property
+    def direction(self) -> np.ndarray | None:
+        return self.health.direction if self.status is Status.DEGENERATE else None
+
+
+@dataclass
+class PrescanMap:
+    """The prescan, thinned, with normals, a k-d tree for health and KISS-ICP's voxel map."""
+
+    points: np.ndarray
+    normals: np.ndarray
+    tree: cKDTree
+    voxels: VoxelHashMap = field(repr=False)
+
+    @classmethod
+    def from_points(cls, points: np.ndarray, config: LocalizerConfig | None = None
+                    ) -> "PrescanMap":
+        cfg = config or LocalizerConfig()
+        # One point per voxel, the centroid, with the normal of the voxel's points
+        centroids, normals, _ = voxel_stats(np.asarray(points, np.float64), cfg.map_sample)
+        # Where the prescan is sparse (far, high), normals from voxels three times larger
+        sparse = np.isnan(normals[:, 0])
+        if sparse.any():
+            _, coarse, cell = voxel_stats(centroids, 3 * cfg.map_sample)
+            normals[sparse] = np.nan_to_num(coarse[cell[sparse]])
+        tree = cKDTree(centroids)
+        voxels = VoxelHashMap(cfg.map_voxel_size, 1e9, cfg.max_points_per_voxel)
+        # Once, never update() (it trims far points); shuffled, as full voxels keep the first
+        voxels.add_points(centroids[np.random.default_rng(0).permutation(len(centroids))])
+        return cls(points=centroids, normals=normals, tree=tree, voxels=voxels)
+
+
+def voxel_keys(points: np.ndarray, size: float) -> np.ndarray:
+    """One int64 per voxel of `size` (coordinates within +-1,000,000 voxels of the origin)."""
+    k = np.floor(points / size).astype(np.int64) + (1 << 20)
+    return (k[:, 0] << 42) | (k[:, 1] << 21) | k[:, 2]
+
+
+def voxel_stats(points: np.ndarray, voxel: float, min_points: int = 4
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per occupied voxel: the centroid and the smallest principal axis (unit normal); and
+    each point's voxel index.
+
+    One covariance per voxel from a few bincounts (linear time). The normal is NaN where a
+    voxel holds fewer than `min_points` points, and the zero vector where they are not
+    planar (corners, edges, both faces of a thin wall), so that such points constrain nothing.
+    """
+    _, cell, counts = np.unique(voxel_keys(points, voxel), return_inverse=True,
+                                return_counts=True)
+    cell = cell.ravel()
+    n = counts.astype(float)
+    mean = np.stack([np.bincount(cell, points[:, a]) / n for a in range(3)], axis=1)
+    cov = np.empty((len(counts), 3, 3))
+    for a in range(3):
+        for b in range(a, 3):
+            cov[:, a, b] = cov[:, b, a] = (np.bincount(cell, points[:, a] * points[:, b]) / n
+                                           - mean[:, a] * mean[:, b])
+    values, vectors = np.linalg.eigh(cov)
+    normals = vectors[:, :, 0]
+    normals[values[:, 0] > 0.1 * values[:, 1]] = 0.0
+    normals[counts < min_points] = np.nan
+    return mean, normals, cell
+
+
+def assess(prescan: PrescanMap, points_map: np.ndarray, inlier_distance: float) -> Health:
+    """Health of scan points already placed in the map frame."""
+    dist, idx = prescan.tree.query(points_map, distance_upper_bound=inlier_distance)
+    inlier = np.isfinite(dist)
+    count = int(inlier.sum())
+    normals = prescan.normals[idx[inlier]]
+    planar = np.einsum("ni,ni->n", normals, normals) > 0.5  # corners and edges have none
+    if planar.sum() < 3:
+        return Health(count / max(len(points_map), 1), float("inf"), 0.0,
+                      np.array([1.0, 0.0, 0.0]), count)
+    normals = normals[planar]
+    offsets = points_map[inlier][planar] - prescan.points[idx[inlier][planar]]
+    residuals = np.einsum("ni,ni->n", offsets, normals)
+    information = normals.T @ normals
+    values, vectors = np.linalg.eigh(information / len(normals))
+    direction = vectors[:, 0] * np.sign(vectors[np.argmax(np.abs(vectors[:, 0])), 0])
+    return Health(fitness=count / len(points_map), rmse=float(np.sqrt(np.mean(residuals ** 2))),
+                  degeneracy=float(values[0]), direction=direction, inliers=count,
+                  information=information)
+
+
+def refine(prescan: PrescanMap, source: np.ndarray, pose: np.ndarray, distance: float,
+           iterations: int, kernel: float) -> np.ndarray:
+    """Point-to-plane Gauss-Newton steps on the prescan normals (source in the base frame).
+
+    KISS-ICP matches points to points, which on a sampled map leaves centimetres of grain;
+    a couple of point-to-plane steps from its result remove it.
+    """
+    pose = pose.copy()
+    for _ in range(iterations):
+        points = transform(source, pose)
+        dist, idx = prescan.tree.query(points, distance_upper_bound=distance)
+        inlier = np.isfinite(dist)
+        if inlier.sum() < 6:
+            break
+        p, n = points[inlier], prescan.normals[idx[inlier]]
+        r = np.einsum("ni,ni->n", p - prescan.points[idx[inlier]], n)
+        # Jacobian of each residual in (translation, rotation) of a map-frame perturbation
+        jac = np.hstack([n, np.cross(p, n)])
+        w = 1.0 / (1.0 + (r / kernel) ** 2) ** 2  # Geman-McClure, as KISS-ICP
+        hessian = jac.T @ (jac * w[:, None]) + 1e-6 * np.eye(6)
+        step = -np.linalg.solve(hessian, jac.T @ (w * r))
+        rot = Rotation.from_rotvec(step[3:]).as_matrix()
+        pose = se3(rot @ pose[:3, :3], rot @ pose[:3, 3] + step[:3])
+    return pose
+
+
+def transform(points: np.ndarray, pose: np.ndarray) -> np.ndarray:
+    return points @ pose[:3, :3].T + pose[:3, 3]
+
+
+def pose_from_xyz_rpy(x: float, y: float, z: float, roll: float = 0.0, pitch: float = 0.0,
+                      yaw: float = 0.0) -> np.ndarray:
+    rot = Rotation.from_euler("xyz", [roll, pitch, yaw]).as_matrix()
+    return se3(rot, np.array([x, y, z], dtype=float))
+
+
+def yaw_of(pose: np.ndarray) -> float:
+    return float(np.arctan2(pose[1, 0], pose[0, 0]))
+
+
+class Localizer:
+    """Tracks the base pose in the prescan map, one LiDAR sweep at a time."""
+
+    def __init__(self, prescan: PrescanMap, initial_pose: np.ndarray,
+                 sensor_pose: np.ndarray | None = None, config: LocalizerConfig | None = None):
+        self.config = cfg = config or LocalizerConfig()
+        self.prescan = prescan
+        self.pose = np.asarray(initial_pose, dtype=float).copy()
+        self.sensor_pose = np.eye(4) if sensor_pose is None else np.asarray(sensor_pose, float)
+        self.preprocessor = Preprocessor(cfg.max_range, cfg.min_range, True, cfg.threads)
+        self.registration = Registration(cfg.max_iterations, cfg.convergence, cfg.threads)
+        self.thorough = Registration(15, 1e-3, cfg.threads)  # relocalization: far from the guess
+        self.rejections = 0
+        self.status = Status.OK
+        self.recent_fitness: float | None = None  # running average over accepted scans
+        self.covariance = np.eye(3) * cfg.fix_std ** 2  # of the position, map frame
+
+    def update(self, points: np.ndarray, timestamps: np.ndarray,
+               increment: OdometryIncrement) -> Estimate:
+        """Register one sweep (sensor frame, per-point times) given the odometry since the last."""
+        cfg, start = self.config, time.perf_counter()
+        # Predict: the last estimate moved by odometry, and its position uncertainty grown
+        prior = self.pose @ increment.delta
+        rot = self.pose[:3, :3]
+        self.covariance = self.covariance + rot @ increment.covariance[:3, :3] @ rot.T
+        # Deskew the sweep with the odometry motion, expressed in the sensor frame
+        motion = np.linalg.inv(self.sensor_pose) @ increment.delta @ self.sensor_pose
+        frame = self.preprocessor.preprocess(points, timestamps, motion)
+        # Voxelize, and move the points into the base frame
+        source = transform(voxel_down_sample(frame, cfg.scan_voxel_size), self.sensor_pose)
+        if self.status is Status.LOST:
+            return self._relocalize(source, prior, start)
+        # Register against the prescan from the prior: KISS-ICP, then point-to-plane steps
+        pose = self._align(source, prior, cfg.max_correspondence, cfg.kernel)
+        pose = refine(self.prescan, source, pose, cfg.refine_distance, cfg.refine_iterations,
+                      cfg.refine_kernel)
+        # Health of the registered scan
+        health = assess(self.prescan, transform(source, pose), cfg.inlier_distance)
+        # Degenerate: along the weak direction, odometry weighed against the scan's information
+        status = Status.DEGENERATE if health.degeneracy < cfg.degeneracy_threshold else Status.OK
+        covariance = np.eye(3) * cfg.fix_std ** 2
+        if status is Status.DEGENERATE:
+            pose, covariance = self._blend_weak(prior, pose, health)
+        # Gate: reject poor fits and implausible corrections
+        accepted = self._fits(health.fitness) and self._plausible(prior, pose)
+        # Update step: the new estimate, rejections counted towards LOST
+        self.rejections = 0 if accepted else self.rejections + 1
+        if accepted:
+            self._remember(health.fitness)
+            self.covariance = covariance
+        if self.rejections >= cfg.max_rejections:
+            status = Status.LOST
+        self.pose, self.status = (pose if accepted else prior), status
+        return Estimate(self.pose.copy(), status, health, accepted,
+                        ms=(time.perf_counter() - start) * 1e3)
+
+    def _align(self, source: np.ndarray, guess: np.ndarray, max_corr: float, kernel: float,
+               registration: Registration | None = None) -> np.ndarray:
+        return (registration or self.registration).align_points_to_map(
+            source, self.prescan.voxels, guess, max_corr, kernel)
+
+    def _blend_weak(self, prior: np.ndarray, pose: np.ndarray, health: Health
+                    ) -> tuple[np.ndarray, np.ndarray]:
+        """Scalar Kalman update along the weak direction; the scan alone elsewhere."""
+        cfg, weak = self.config, health.direction
+        variance = float(weak @ self.covariance @ weak)
+        # The scan's variance along the weak direction, from its (deflated) information
+        info = max(cfg.independent_fraction * float(weak @ health.information @ weak), 1e-9)
+        scan_variance = max(health.rmse, 0.02) ** 2 / info
+        gain = variance / (variance + scan_variance)
+        correction = pose[:3, 3] - prior[:3, 3]
+        along = weak @ correction
+        blended = pose.copy()
+        blended[:3, 3] = prior[:3, 3] + correction - (1.0 - gain) * along * weak
+        outer = np.outer(weak, weak)
+        covariance = (np.eye(3) - outer) * cfg.fix_std ** 2 + outer * (1.0 - gain) * variance
+        return blended, covariance
+
+    def _fits(self, fitness: float) -> bool:
+        recent = self.recent_fitness
+        return fitness >= self.config.min_fitness and (
+            recent is None or fitness >= self.config.fitness_drop * recent)
+
+    def _remember(self, fitness: float, reset: bool = False) -> None:
+        recent = self.recent_fitness
+        self.recent_fitness = fitness if reset or recent is None else 0.9 * recent + 0.1 * fitness
+
+    def _plausible(self, prior: np.ndarray, pose: np.ndarray) -> bool:
+        correction = np.linalg.inv(prior) @ pose
+        angle = np.degrees(np.linalg.norm(Rotation.from_matrix(correction[:3, :3]).as_rotvec()))
+        return (np.linalg.norm(correction[:3, 3]) <= self.config.max_correction_m
+                and angle <= self.config.max_correction_deg)
+
+    def _relocalize(self, source: np.ndarray, guess: np.ndarray, start: float) -> Estimate:
+        """LOST: score a grid of poses around the dead-reckoned one, refine the best few."""
+        cfg = self.config
+        candidates = grid_candidates(guess, cfg.reloc_radius, cfg.reloc_step,
+                                     cfg.reloc_yaw_deg, cfg.reloc_yaw_step_deg)
+        probe = source[:: max(1, len(source) // 300)]
+        coarse = [assess(self.prescan, transform(probe, c), 2 * cfg.inlier_distance).fitness
+                  for c in candidates]
+        best, best_health = None, None
+        for i in np.argsort(coarse)[::-1][: cfg.reloc_refine]:
+            pose = self._align(source, candidates[i], 2 * cfg.max_correspondence, 2 * cfg.kernel,
+                               self.thorough)
+            pose = self._align(source, pose, cfg.max_correspondence, cfg.kernel, self.thorough)
+            pose = refine(self.prescan, source, pose, cfg.refine_distance,
+                          cfg.refine_iterations + 1, cfg.refine_kernel)
+            health = assess(self.prescan, transform(source, pose), cfg.inlier_distance)
+            if best_health is None or health.fitness > best_health.fitness:
+                best, best_health = pose, health
+        found = best_health.fitness >= cfg.reloc_min_fitness
+        status = Status.LOST
+        if found:
+            status = Status.OK if best_health.degeneracy >= cfg.degeneracy_threshold \
+                else Status.DEGENERATE
+            self.rejections = 0
+            self._remember(best_health.fitness, reset=True)
+            self.covariance = np.eye(3) * cfg.fix_std ** 2
+        self.pose, self.status = (best if found else guess), status
+        return Estimate(self.pose.copy(), status, best_health, accepted=found, relocalized=found,
+                        ms=(time.perf_counter() - start) * 1e3)
+
+
+def grid_candidates(center: np.ndarray, radius: float, step: float, yaw_deg: float,
+                    yaw_step_deg: float) -> list[np.ndarray]:
+    """Poses on an x-y-yaw grid around `center` (map frame), the centre included."""
+    offsets = np.arange(-radius, radius + 1e-9, step)
+    yaws = np.radians(np.arange(-yaw_deg, yaw_deg + 1e-9, yaw_step_deg))
+    out = []
+    for dyaw in yaws:
+        rot = Rotation.from_euler("z", dyaw).as_matrix() @ center[:3, :3]
+        for dx in offsets:
+            for dy in offsets:
+                out.append(se3(rot, center[:3, 3] + np.array([dx, dy, 0.0])))
+    return out
+
+
+def register_once(prescan: PrescanMap, points: np.ndarray, initial: np.ndarray,
+                  config: LocalizerConfig | None = None) -> tuple[np.ndarray, Health, Status]:
+    """One scan against a map, coarse to fine, from an initial guess (map <- scan)."""
+    cfg = config or LocalizerConfig()
+    registration = Registration(100, 1e-4, cfg.threads)
+    source = voxel_down_sample(np.asarray(points, dtype=np.float64), cfg.scan_voxel_size)
+    pose = np.asarray(initial, dtype=float)
+    for scale in (4.0, 2.0, 1.0):
+        pose = registration.align_points_to_map(source, prescan.voxels, pose,
+                                                scale * cfg.max_correspondence,
+                                                scale * cfg.kernel)
+    pose = refine(prescan, source, pose, cfg.refine_distance, 3, cfg.refine_kernel)
+    health = assess(prescan, transform(source, pose), cfg.inlier_distance)
+    if health.fitness < cfg.min_fitness:
+        status = Status.LOST
+    elif health.degeneracy < cfg.degeneracy_threshold:
+        status = Status.DEGENERATE
+    else:
+        status = Status.OK
+    return pose, health, status

@@ -1,0 +1,72 @@
+"""Goals to routes: a goal given as a node id, a map point or a lat/lon becomes a graph node
+(points snap to the nearest node), and a list of goals becomes one route through them."""
+
+from dataclasses import asdict, dataclass
+
+from app.autonomy.routing import NoRoute, Route
+from app.site_graphs import SiteGraph
+
+
+class GoalError(ValueError):
+    """A goal that cannot be used: unknown node, too far from the graph, unreachable."""
+
+
+@dataclass(frozen=True)
+class ResolvedGoal:
+    node: int
+    x: float
+    y: float
+    snap_m: float
+    """Distance from the requested point to the node it snapped to (0 for node goals)."""
+    name: str | None
+    requested: dict
+    """The goal as given: {"node": id}, {"x": m, "y": m} or {"lat": deg, "lon": deg}."""
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def resolve_goal(sg: SiteGraph, goal: dict, max_snap_m: float) -> ResolvedGoal:
+    """The graph node a goal means."""
+    router, graph = sg.router, sg.graph
+    if "node" in goal:
+        node_id = goal["node"]
+        if node_id not in graph.nodes:
+            raise GoalError(f"site {sg.site.name!r} has no node {node_id}")
+        snap = 0.0
+    else:
+        if "lat" in goal:
+            x, y = sg.site.origin.to_map(goal["lat"], goal["lon"])
+        else:
+            x, y = goal["x"], goal["y"]
+        if not graph.nodes:
+            raise GoalError(f"site {sg.site.name!r} has an empty graph")
+        node_id, snap = router.nearest_node(x, y)
+        if snap > max_snap_m:
+            raise GoalError(f"goal ({x:.1f}, {y:.1f}) is {snap:.1f} m from the nearest node "
+                            f"{node_id} (limit {max_snap_m:g} m)")
+    node = graph.nodes[node_id]
+    return ResolvedGoal(node_id, node.x, node.y, round(snap, 3), node.goal_name, dict(goal))
+
+
+def plan(sg: SiteGraph, stops: list[ResolvedGoal], method: str = "astar") -> Route:
+    """One route through the stops in order; raises GoalError naming the leg that fails."""
+    route = sg.router.route_through([stops[0].node])
+    for i, (a, b) in enumerate(zip(stops, stops[1:], strict=False)):
+        try:
+            route = route.then(sg.router.shortest_path(a.node, b.node, method))
+        except NoRoute:
+            raise GoalError(f"stop {i + 1} (node {b.node}) cannot be reached from stop {i} "
+                            f"(node {a.node})") from None
+    return route
+
+
+def start_goal(sg: SiteGraph) -> dict:
+    """Where missions start: the site's spawn point."""
+    return {"x": sg.site.spawn.x, "y": sg.site.spawn.y}
+
+
+def route_summary(route: Route, speed_mps: float) -> dict:
+    return {"nodes": list(route.nodes), "edges": list(route.edges),
+            "points": [list(p) for p in route.points], "length_m": round(route.length_m, 3),
+            "cost": round(route.cost, 3), "eta_s": round(route.eta_s(speed_mps), 1)}

@@ -1,0 +1,373 @@
+"""`citynav bench localization`: the onboard perception along a scripted route of a site.
+
+The robot plays back a ground-truth trajectory (kinematic: its base pose is set every physics
+step, 400 Hz, and `mj_kinematics` run) along the default site's sidewalks and crossings, past
+the pedestrians and through the 30 m arcade. The simulated LiDARs of `sim.sensors` sweep
+during that motion (so scans carry real motion distortion), the people detector runs at
+10 Hz, and odometry integrates a noisy gyro (`sim.sensors.ImuNoise`, plus a turn-on bias) and
+a noisy base velocity (scale error and white noise; kinematic playback has no wheel slip).
+Every top-LiDAR sweep goes to the localizer (prescan + odometry prior); the dome sweeps,
+placed with the *estimated* pose, go to the elevation map. Figures compare the estimate with
+the ground truth, against odometry alone and plain KISS-ICP odometry (no prescan).
+"""
+
+import logging
+import time
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from kiss_icp.config import load_config
+from kiss_icp.kiss_icp import KissICP
+from scipy.spatial.transform import Rotation
+
+from app.autonomy.elevation_map import ElevationMap
+from app.autonomy.localization import Localizer, LocalizerConfig, PrescanMap, Status, yaw_of
+from app.autonomy.odometry import Odometry, se3
+from app.autonomy.people_buffer import PeopleBuffer, base_to_map
+from app.autonomy.pointcloud_io import read_point_cloud
+from sim.pedestrians import Pedestrians, detect_people
+from sim.prescan import ensure_prescan
+from sim.robot import constants as rc
+from sim.sensors import FRONT_DOME, REAR_DOME, VLP16, ImuNoise, RobotIndex, RotatingLidar
+from sim.site import Site, load_site
+from sim.world import build_model, standing_qpos
+
+log = logging.getLogger(__name__)
+
+# Via points on the default site's walkable network: from the spawn along the plaza, across
+# the street, through the arcade, back along the terrace block and across again (~233 m).
+ROUTE = ((-15.0, 0.0), (-7.0, 0.0), (-7.0, -20.0), (-7.0, -34.0), (7.0, -34.0),
+         (7.0, -53.5), (48.0, -53.5), (48.0, -34.0), (48.0, -20.0), (7.0, -20.0),
+         (-7.0, -20.0), (-7.0, 0.0), (-15.0, 0.0))
+QUICK_ROUTE = ((7.0, -34.0), (7.0, -53.5), (48.0, -53.5))  # into and through the arcade
+CORRIDOR_GEOM = "arcade_roof"  # the covered passage: its roof's footprint
+
+
+@dataclass(frozen=True)
+class BenchConfig:
+    speed: float = 1.5
+    """m/s along the route."""
+    lookahead: float = 1.0
+    """m: pure-pursuit look-ahead of the scripted motion."""
+    max_turn_rate: float = 1.2
+    odometry_every: int = 2
+    """physics steps per odometry sample (200 Hz)."""
+    gyro_turn_on_bias: float = 0.002
+    """rad/s (1 sigma) per axis, on top of ImuNoise's random walk."""
+    velocity_scale_error: float = 0.03
+    velocity_noise: float = 0.05
+    """m/s, white, per axis."""
+    elevation_eval_every: int = 50
+    """scans between two elevation-map evaluations against the true terrain."""
+    open_margin: float = 5.0
+    """m: scans this far outside the corridor's footprint count as open streets."""
+    seed: int = 0
+
+
+@dataclass
+class Trajectory:
+    t: np.ndarray
+    position: np.ndarray  # (n, 3) base
+    rotation: np.ndarray  # (n, 3, 3)
+
+    def pose(self, k: int) -> np.ndarray:
+        return se3(self.rotation[k], self.position[k])
+
+
+def scripted_trajectory(model: mujoco.MjModel, data: mujoco.MjData, route, cfg: BenchConfig,
+                        dt: float = rc.PHYSICS_DT) -> Trajectory:
+    """Pure pursuit along the route's polyline at constant speed; z and pitch follow the
+    ground under the wheels (low-passed, as the legs would absorb a curb)."""
+    points = np.array(route, dtype=float)
+    seg = np.diff(points, axis=0)
+    cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(seg, axis=1))])
+    x, y = points[0]
+    yaw = np.arctan2(*seg[0][::-1])
+    xs, ys, yaws = [], [], []
+    s_done = 0.0
+    while True:
+        xs.append(x), ys.append(y), yaws.append(yaw)
+        # Project onto the path (locally), then aim at the look-ahead point
+        s_done = _progress(points, cum, np.array([x, y]), s_done)
+        if s_done >= cum[-1] - 0.05:
+            break
+        target = _at(points, cum, min(s_done + cfg.lookahead, cum[-1]))
+        alpha = np.arctan2(target[1] - y, target[0] - x) - yaw
+        alpha = (alpha + np.pi) % (2 * np.pi) - np.pi
+        omega = np.clip(2 * cfg.speed * np.sin(alpha) / cfg.lookahead, -cfg.max_turn_rate,
+                        cfg.max_turn_rate)
+        x, y = x + cfg.speed * np.cos(yaw) * dt, y + cfg.speed * np.sin(yaw) * dt
+        yaw += omega * dt
+    xs, ys, yaws = np.array(xs), np.array(ys), np.array(yaws)
+    # Ground under the front and hind wheels -> base height and pitch
+    heading = np.stack([np.cos(yaws), np.sin(yaws)], axis=1)
+    front = _ground(model, data, np.stack([xs, ys], 1) + 0.3 * heading)
+    hind = _ground(model, data, np.stack([xs, ys], 1) - 0.3 * heading)
+    alpha = dt / 0.15
+    z, pitch = np.empty(len(xs)), np.empty(len(xs))
+    zf, ph = (front[0] + hind[0]) / 2, 0.0
+    for k in range(len(xs)):
+        zf += alpha * ((front[k] + hind[k]) / 2 - zf)
+        ph += alpha * (-np.arctan2(front[k] - hind[k], 0.6) - ph)
+        z[k], pitch[k] = zf, ph
+    rotation = Rotation.from_euler("ZY", np.stack([yaws, pitch], 1)).as_matrix()
+    position = np.stack([xs, ys, z + rc.STANDING_BASE_HEIGHT], axis=1)
+    return Trajectory(np.arange(len(xs)) * dt, position, rotation)
+
+
+def _progress(points, cum, p, s_min):
+    best, best_d = s_min, np.inf
+    for i in range(len(points) - 1):
+        a, b = points[i], points[i + 1]
+        length = cum[i + 1] - cum[i]
+        u = np.clip(np.dot(p - a, b - a) / length ** 2, 0.0, 1.0)
+        s = cum[i] + u * length
+        d = np.linalg.norm(a + u * (b - a) - p)
+        if s_min - 0.5 <= s <= s_min + 3.0 and d < best_d:
+            best, best_d = s, d
+    return max(best, s_min)
+
+
+def _at(points, cum, s):
+    i = min(int(np.searchsorted(cum, s, side="right")) - 1, len(points) - 2)
+    u = (s - cum[i]) / (cum[i + 1] - cum[i])
+    return points[i] + u * (points[i + 1] - points[i])
+
+
+_WORLD = np.array([1, 0, 0, 0, 0, 0], dtype=np.uint8)
+
+
+def _ground(model, data, xy: np.ndarray, top: float = 50.0) -> np.ndarray:
+    out = np.empty(len(xy))
+    geom = np.zeros(1, np.int32)
+    for i, (x, y) in enumerate(xy):
+        d = mujoco.mj_ray(model, data, np.array([x, y, top]), np.array([0.0, 0.0, -1.0]),
+                          _WORLD, 1, -1, geom)
+        out[i] = top - d if d >= 0 else 0.0
+    return out
+
+
+def true_terrain(model, data, xy: np.ndarray, ceiling: float) -> np.ndarray:
+    """Height of the static twin at each (x, y) seen from `ceiling` down; NaN inside an
+    obstacle that rises above the ceiling (a building: the map keeps only its lower part)."""
+    out = np.full(len(xy), np.nan)
+    g_top, g_low = np.zeros(1, np.int32), np.zeros(1, np.int32)
+    down = np.array([0.0, 0.0, -1.0])
+    for i, (x, y) in enumerate(xy):
+        d_top = mujoco.mj_ray(model, data, np.array([x, y, 60.0]), down, _WORLD, 1, -1, g_top)
+        d_low = mujoco.mj_ray(model, data, np.array([x, y, ceiling]), down, _WORLD, 1, -1,
+                              g_low)
+        if d_low < 0:
+            continue
+        if d_top >= 0 and 60.0 - d_top > ceiling and g_top[0] == g_low[0]:
+            continue  # the same geom above and below the ceiling: we are inside it
+        out[i] = ceiling - d_low
+    return out
+
+
+def _site_pose(model: mujoco.MjModel, name: str) -> np.ndarray:
+    """Mounting pose of a sensor site in the base frame (the sites hang off the base)."""
+    rot = np.empty(9)
+    mujoco.mju_quat2Mat(rot, model.site(name).quat)
+    return se3(rot.reshape(3, 3), model.site(name).pos.copy())
+
+
+def run_localization_bench(site_name: str, maps_dir, quick: bool = False,
+                           config: BenchConfig | None = None, trace: dict | None = None) -> dict:
+    """The figures of the docstring above; `trace`, when given, receives the per-scan rows."""
+    cfg = config or BenchConfig()
+    site = load_site(site_name, maps_dir)
+    start_clock = time.perf_counter()
+    model = build_model(site)
+    data = mujoco.MjData(model)
+    index = RobotIndex.from_model(model)
+    mujoco.mj_forward(model, data)
+    traj = scripted_trajectory(model, data, QUICK_ROUTE if quick else ROUTE, cfg)
+    route_m = float(np.sum(np.linalg.norm(np.diff(traj.position[:, :2], axis=0), axis=1)))
+    log.info("route %.0f m, %.0f s; loading the prescan", route_m, traj.t[-1])
+    prescan = PrescanMap.from_points(read_point_cloud(ensure_prescan(site)))
+    load_s = time.perf_counter() - start_clock
+    return _run(site, model, data, index, traj, prescan, cfg, route_m, load_s, trace)
+
+
+def _run(site: Site, model, data, index, traj: Trajectory, prescan: PrescanMap,
+         cfg: BenchConfig, route_m: float, load_s: float, trace: dict | None) -> dict:
+    rng = np.random.default_rng(cfg.seed)
+    lidars = {s.name: RotatingLidar(s, model, cfg.seed + i)
+              for i, s in enumerate((VLP16, FRONT_DOME, REAR_DOME))}
+    mounts = {name: _site_pose(model, lidar.spec.site) for name, lidar in lidars.items()}
+    people = Pedestrians(site.pedestrians)
+    people.bind(model)
+    top_mount = mounts[VLP16.name]
+    localizer = Localizer(prescan, traj.pose(0), top_mount, LocalizerConfig())
+    odometry, odometry_only = Odometry(), traj.pose(0)
+    kiss = _kiss_odometry()
+    emap, buffer = ElevationMap(), PeopleBuffer()
+    imu_noise = ImuNoise()
+    gyro_bias = rng.normal(0.0, cfg.gyro_turn_on_bias, 3)
+    qpos = standing_qpos(model, index, 0.0, 0.0, 0.0, 0.0)
+    rows, kiss_errors, elevation_errors, elevation_all, kiss_ms, elev_ms = [], [], [], [], [], []
+    detections, kiss_origin = 0, None
+    a = index.base_qpos_adr
+    for k in range(len(traj.t) - 1):
+        t = traj.t[k]
+        # Kinematic playback: the base where the script puts it, people where they walk
+        qpos[a:a + 3] = traj.position[k]
+        mujoco.mju_mat2Quat(qpos[a + 3:a + 7], traj.rotation[k].ravel())
+        data.qpos[:] = qpos
+        data.time = t
+        people.update(model, data)
+        mujoco.mj_kinematics(model, data)
+        scans = {}
+        for name, lidar in lidars.items():
+            scan = lidar.update(model, data, t)
+            if scan is not None:
+                scans[name] = scan
+        # Odometry from a noisy gyro and a noisy base velocity, up to now
+        if k > 0 and k % cfg.odometry_every == 0:
+            dt = cfg.odometry_every * rc.PHYSICS_DT
+            step = np.linalg.inv(traj.pose(k - cfg.odometry_every)) @ traj.pose(k)
+            gyro_bias += rng.normal(0.0, imu_noise.gyro_bias_walk * np.sqrt(dt), 3)
+            gyro = Rotation.from_matrix(step[:3, :3]).as_rotvec() / dt + gyro_bias \
+                + rng.normal(0.0, imu_noise.gyro_std, 3)
+            velocity = step[:3, 3] / dt * (1.0 + cfg.velocity_scale_error) \
+                + rng.normal(0.0, cfg.velocity_noise, 3)
+            odometry.update(gyro, velocity, dt)
+        if VLP16.name not in scans:
+            continue
+        # One localization tick, at the end of the top LiDAR's sweep
+        top = scans[VLP16.name]
+        truth = traj.pose(k)
+        increment = odometry.increment()
+        estimate = localizer.update(top.points, top.timestamps, increment)
+        odometry_only = odometry_only @ increment.delta
+        tic = time.perf_counter()
+        kiss.register_frame(top.points, top.timestamps)
+        kiss_ms.append((time.perf_counter() - tic) * 1e3)
+        if kiss_origin is None:  # KISS-ICP starts at its first scan, given the true pose
+            kiss_origin = truth @ top_mount
+        kiss_pose = kiss_origin @ kiss.last_pose @ np.linalg.inv(top_mount)
+        kiss_errors.append(np.linalg.norm(kiss_pose[:3, 3] - truth[:3, 3]))
+        # Elevation map from the dome sweeps, placed with the estimated pose
+        elapsed = 0.0
+        motion = increment.delta
+        for name in (FRONT_DOME.name, REAR_DOME.name):
+            if name in scans:
+                mount = mounts[name]
+                emap.update_scan(scans[name].points, scans[name].timestamps,
+                                 estimate.pose @ mount,
+                                 np.linalg.inv(mount) @ motion @ mount,
+                                 estimate.pose[:3, 3], t)
+                elapsed += emap.update_ms
+        elev_ms.append(elapsed)
+        # People: detections from the front camera, buffered in the map frame
+        seen = detect_people(model, data, people.positions(t), rng)
+        detections += len(seen)
+        buffer.update(base_to_map(seen, estimate.pose)[:, :2], t)
+        rows.append((t, *truth[:3, 3], yaw_of(truth), *estimate.pose[:3, 3],
+                     yaw_of(estimate.pose), *odometry_only[:3, 3], estimate.ms,
+                     estimate.status is Status.DEGENERATE, estimate.status is Status.LOST,
+                     estimate.accepted, estimate.health.degeneracy, estimate.health.fitness,
+                     *estimate.health.direction, *estimate.health.information.ravel()))
+        if len(rows) % cfg.elevation_eval_every == 0:
+            errors, every = _elevation_errors(model, data, emap, truth, people.positions(t))
+            elevation_errors.append(errors)
+            elevation_all.append(every)
+            if trace is not None:
+                trace.setdefault("maps", []).append((truth, emap.height.copy(), emap.origin))
+        if len(rows) % 100 == 0:
+            log.info("%d scans, %.0f m of %.0f", len(rows), t * cfg.speed, route_m)
+    if trace is not None:
+        trace["rows"], trace["kiss"] = np.array(rows), np.array(kiss_errors)
+    return _figures(model, np.array(rows), kiss_errors, kiss_ms, elev_ms, elevation_errors,
+                    elevation_all, detections, cfg, route_m, load_s)
+
+
+def _elevation_errors(model, data, emap: ElevationMap, base: np.ndarray,
+                      people_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Map minus true terrain on observed cells: away from edges and people; and all."""
+    observed = np.isfinite(emap.height)
+    centres = emap.cell_centers()
+    ceiling = base[2, 3] + emap.config.max_height_above_base
+    truth = np.full(emap.height.shape, np.nan)
+    # The truth on observed cells and their neighbours (to find edges)
+    near = _neighbourhood(np.pad(observed, 1)).any(axis=0)
+    truth[near] = true_terrain(model, data, centres[near], ceiling)
+    stack = _neighbourhood(np.pad(truth, 1, constant_values=np.nan))
+    with np.errstate(invalid="ignore"):
+        flat = (np.nanmax(stack, axis=0) - np.nanmin(stack, axis=0) <= 0.05) & \
+            np.isfinite(stack).all(axis=0)
+    away = np.ones_like(observed)
+    for px, py in people_xy:
+        away &= np.hypot(centres[..., 0] - px, centres[..., 1] - py) > 1.0
+    every = observed & np.isfinite(truth) & away
+    good = every & flat
+    return emap.height[good] - truth[good], emap.height[every] - truth[every]
+
+
+def _neighbourhood(padded: np.ndarray) -> np.ndarray:
+    """(9, n, n): each cell's 3 x 3 neighbourhood, from a layer padded by one cell."""
+    n0, n1 = padded.shape[0] - 2, padded.shape[1] - 2
+    return np.stack([padded[i:i + n0, j:j + n1] for i in range(3) for j in range(3)])
+
+
+def _kiss_odometry() -> KissICP:
+    config = load_config(None)
+    config.data.max_range = VLP16.max_range
+    config.data.min_range = 0.6
+    config.registration.max_num_threads = 1
+    return KissICP(config)
+
+
+def _corridor(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
+    geom = model.geom(CORRIDOR_GEOM)
+    return geom.pos[:2] - geom.size[:2], geom.pos[:2] + geom.size[:2]
+
+
+def _figures(model, rows, kiss_errors, kiss_ms, elev_ms, elevation_errors, elevation_all,
+             detections, cfg: BenchConfig, route_m: float, load_s: float) -> dict:
+    truth_xyz, truth_yaw = rows[:, 1:4], rows[:, 4]
+    est_xyz, est_yaw = rows[:, 5:8], rows[:, 8]
+    odom_xyz, ms = rows[:, 9:12], rows[:, 12]
+    degenerate, lost, accepted = rows[:, 13] > 0, rows[:, 14] > 0, rows[:, 15] > 0
+    errors = np.linalg.norm(est_xyz - truth_xyz, axis=1)
+    yaw_err = np.degrees(np.abs((est_yaw - truth_yaw + np.pi) % (2 * np.pi) - np.pi))
+    lo, hi = _corridor(model)
+    xy = truth_xyz[:, :2]
+    inside = np.all((xy >= lo) & (xy <= hi), axis=1)
+    outside = np.any((xy < lo - cfg.open_margin) | (xy > hi + cfg.open_margin), axis=1)
+    elevation = np.concatenate(elevation_errors) if elevation_errors else np.zeros(0)
+    elevation_every = np.concatenate(elevation_all) if elevation_all else np.zeros(0)
+
+    def ratio(mask, of):
+        return round(float(mask[of].mean()), 4) if of.any() else None
+
+    return {
+        "route_m": round(route_m, 1), "scans": int(len(rows)),
+        "ate_mean_m": round(float(errors.mean()), 4),
+        "ate_max_m": round(float(errors.max()), 4),
+        "ate_corridor_mean_m": round(float(errors[inside].mean()), 4) if inside.any() else None,
+        "yaw_err_mean_deg": round(float(yaw_err.mean()), 4),
+        "yaw_err_max_deg": round(float(yaw_err.max()), 4),
+        "ms_per_scan_p50": round(float(np.percentile(ms, 50)), 2),
+        "ms_per_scan_p95": round(float(np.percentile(ms, 95)), 2),
+        "corridor_scans": int(inside.sum()),
+        "corridor_flagged_ratio": ratio(degenerate, inside),
+        "open_false_flag_ratio": ratio(degenerate, outside),
+        "lost_ratio": round(float(lost.mean()), 4),
+        "rejected_ratio": round(float(1.0 - accepted.mean()), 4),
+        "odometry_only_ate_mean_m": round(float(np.linalg.norm(odom_xyz - truth_xyz,
+                                                               axis=1).mean()), 4),
+        "kiss_icp_odometry_ate_mean_m": round(float(np.mean(kiss_errors)), 4),
+        "kiss_icp_odometry_ms_p50": round(float(np.percentile(kiss_ms, 50)), 2),
+        "elevation_update_ms": round(float(np.percentile(elev_ms, 50)), 2),
+        "elevation_update_ms_p95": round(float(np.percentile(elev_ms, 95)), 2),
+        "elevation_rmse_m": round(float(np.sqrt(np.mean(elevation ** 2))), 4)
+        if len(elevation) else None,
+        "elevation_rmse_incl_edges_m": round(float(np.sqrt(np.mean(elevation_every ** 2))), 4)
+        if len(elevation_every) else None,
+        "elevation_cells_scored": int(len(elevation)),
+        "people_detections": int(detections),
+        "setup_s": round(load_s, 1),
+    }

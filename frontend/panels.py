@@ -1,0 +1,89 @@
+"""The GUI panels of the 3D view: built once, handles kept; the view wires the callbacks."""
+
+from dataclasses import dataclass
+
+import viser
+
+MODES = ("Goals", "Author graph")
+HELP = {
+    "Goals": "Click on the ground to add a goal: it snaps to the nearest node and the route "
+             "is planned from the last goal (or the spawn).",
+    "Author graph": "Click on the ground to add a node; click a node to select it (the last "
+                    "two clicked are the selection). Drag the selected node with the gizmo. "
+                    "Changes stay in a draft until **Save**.",
+}
+
+
+@dataclass
+class Panels:
+    mode: viser.GuiDropdownHandle
+    help: viser.GuiMarkdownHandle
+    token: viser.GuiTextHandle | None
+    site: viser.GuiMarkdownHandle
+    # goals
+    goals_folder: viser.GuiFolderHandle
+    mission: viser.GuiMarkdownHandle
+    new_mission: viser.GuiButtonHandle
+    cancel_mission: viser.GuiButtonHandle
+    # authoring
+    author_folder: viser.GuiFolderHandle
+    selection: viser.GuiMarkdownHandle
+    connect_one_way: viser.GuiButtonHandle
+    connect_both: viser.GuiButtonHandle
+    delete_node: viser.GuiButtonHandle
+    delete_edges: viser.GuiButtonHandle
+    speed_limit: viser.GuiNumberHandle
+    cost: viser.GuiNumberHandle
+    apply_edge: viser.GuiButtonHandle
+    close_edges: viser.GuiButtonHandle
+    reopen_edges: viser.GuiButtonHandle
+    goal_name: viser.GuiTextHandle
+    apply_name: viser.GuiButtonHandle
+    save: viser.GuiButtonHandle
+    discard: viser.GuiButtonHandle
+    restore: viser.GuiButtonHandle
+    problems: viser.GuiMarkdownHandle
+
+
+def build_panels(server: viser.ViserServer, needs_token: bool) -> Panels:
+    gui = server.gui
+    gui.configure_theme(control_width="large")
+    mode = gui.add_dropdown("Mode", MODES, initial_value=MODES[0])
+    help_text = gui.add_markdown(HELP[MODES[0]])
+    token = gui.add_text("Token", "", hint="The service token (needed for changes here).") \
+        if needs_token else None
+    site = gui.add_markdown("")
+
+    goals_folder = gui.add_folder("Mission")
+    with goals_folder:
+        mission = gui.add_markdown("No mission yet.")
+        new_mission = gui.add_button("New mission", hint="The next goal starts a new mission.")
+        cancel_mission = gui.add_button("Cancel mission", color="red")
+
+    author_folder = gui.add_folder("Graph authoring", visible=False)
+    with author_folder:
+        selection = gui.add_markdown("Nothing selected.")
+        connect_one_way = gui.add_button("Connect one-way (1st -> 2nd)")
+        connect_both = gui.add_button("Connect both ways")
+        delete_node = gui.add_button("Delete selected node")
+        delete_edges = gui.add_button("Delete edges between selected")
+        speed_limit = gui.add_number("Speed limit", 1.0, min=0.05, max=1.0, step=0.05,
+                                     hint="Fraction of full speed on the edges between the "
+                                          "selected nodes.")
+        cost = gui.add_number("Fixed cost", 0.0, min=0.0, max=1e6, step=0.1,
+                              hint="0: cost from length and speed limit (Nav2 default); "
+                                   "> 0: a fixed, non-overridable cost.")
+        apply_edge = gui.add_button("Apply to edges between selected")
+        close_edges = gui.add_button("Close edges between (run time)")
+        reopen_edges = gui.add_button("Reopen edges between")
+        goal_name = gui.add_text("Goal name", "", hint="Names the selected node as a goal; "
+                                 "empty removes the name.")
+        apply_name = gui.add_button("Set goal name")
+        save = gui.add_button("Save", color="green")
+        discard = gui.add_button("Discard draft")
+        restore = gui.add_button("Restore previous version")
+        problems = gui.add_markdown("")
+    return Panels(mode, help_text, token, site, goals_folder, mission, new_mission,
+                  cancel_mission, author_folder, selection, connect_one_way, connect_both,
+                  delete_node, delete_edges, speed_limit, cost, apply_edge, close_edges,
+                  reopen_edges, goal_name, apply_name, save, discard, restore, problems)

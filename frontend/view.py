@@ -1,0 +1,412 @@
+"""The dashboard's 3D view: goal clicking and graph authoring on one site.
+
+The view holds no mission or graph logic of its own: goals go through `MissionService`
+(create or extend a queued mission), graph changes through `SiteGraphs` (validated, atomic,
+versioned). Authoring edits a draft copy of the graph; **Save** hands the draft to the service,
+which refuses it with the problems listed when it has errors.
+
+Every action is a method taking map coordinates or ids (`add_goal`, `author_click`, `connect`,
+`save`, ...), so that tests drive the same code as clicks in the browser.
+"""
+
+import logging
+import math
+import secrets
+import threading
+
+import viser
+
+from app.autonomy.graph import GraphProblem, NavGraph
+from app.planning import GoalError
+from app.services import Services
+from app.site_graphs import GraphRejected
+from app.store import InvalidTransition, Mission
+from frontend.panels import HELP, MODES, build_panels
+from frontend.scene import DashboardScene
+from sim.world import World
+
+log = logging.getLogger("citynav.view")
+
+
+class ViewError(RuntimeError):
+    """An action the view refuses (shown to the user as a notification)."""
+
+
+class DashboardView:
+    def __init__(self, services: Services, site_name: str, host: str = "127.0.0.1",
+                 port: int = 8080, server: viser.ViserServer | None = None,
+                 environment_map: bool = True):
+        self.services = services
+        self.site = services.graphs.site(site_name)
+        self.server = server or viser.ViserServer(host=host, port=port, verbose=False)
+        world = World(self.site, lidars=())  # the robot standing at the spawn, people placed
+        self.scene = DashboardScene(self.server, world.model, world.data,
+                                    environment_map=environment_map)
+        self.panels = build_panels(self.server, services.settings.requires_token)
+        self._lock = threading.RLock()
+        self.mode = MODES[0]
+        self.mission_id: int | None = None
+        self.draft: NavGraph | None = None
+        self.dirty = False
+        self.selected: list[int] = []
+        self.gizmo: viser.TransformControlsHandle | None = None
+        self._set_camera()
+        self._wire()
+        services.graphs.subscribe(self._graph_changed)
+        self.refresh()
+
+    @property
+    def url(self) -> str:
+        return f"http://{self.server.get_host()}:{self.server.get_port()}/"
+
+    def stop(self) -> None:
+        self.server.stop()
+
+    # --- wiring ---------------------------------------------------------------------------------
+
+    def _wire(self) -> None:
+        p = self.panels
+        self.server.scene.on_click()(self._on_click)
+        p.mode.on_update(lambda _: self._guard(self.set_mode, p.mode.value))
+        actions = [(p.new_mission, self.new_mission), (p.cancel_mission, self.cancel_mission),
+                   (p.connect_one_way, lambda: self.connect(both_ways=False)),
+                   (p.connect_both, lambda: self.connect(both_ways=True)),
+                   (p.delete_node, self.delete_selected_node),
+                   (p.delete_edges, self.delete_edges_between),
+                   (p.apply_edge, lambda: self.set_edges_between(
+                       speed_limit=float(p.speed_limit.value), cost=float(p.cost.value))),
+                   (p.close_edges, lambda: self.close_edges_between(True)),
+                   (p.reopen_edges, lambda: self.close_edges_between(False)),
+                   (p.apply_name, lambda: self.set_goal_name(p.goal_name.value)),
+                   (p.save, self.save), (p.discard, self.discard),
+                   (p.restore, self.restore_previous)]
+        for button, action in actions:
+            button.on_click(lambda _, act=action: self._guard(act))
+
+    def _guard(self, action, *args):
+        """Run a user action; refusals become notifications instead of tracebacks."""
+        try:
+            with self._lock:
+                return action(*args)
+        except (ViewError, GoalError, InvalidTransition, GraphRejected, KeyError) as err:
+            message = str(err.args[0]) if isinstance(err, KeyError) and err.args else str(err)
+            self._notify("Not done", message, "red")
+        return None
+
+    def _on_click(self, event: viser.SceneClickEvent) -> None:
+        if self.mode == MODES[0]:
+            hit = self.scene.pick(event.ray_origin, event.ray_direction)
+            if hit is not None:
+                self._guard(self.add_goal, float(hit[0]), float(hit[1]))
+        else:
+            self._guard(self.author_ray, event.ray_origin, event.ray_direction)
+
+    def _authorize(self) -> None:
+        settings = self.services.settings
+        if not settings.requires_token:
+            return
+        given = self.panels.token.value if self.panels.token else ""
+        expected = settings.token.get_secret_value() if settings.token else ""
+        if not given or not secrets.compare_digest(given.encode(), expected.encode()):
+            raise ViewError("enter the service token in the panel to make changes")
+
+    # --- modes ----------------------------------------------------------------------------------
+
+    def set_mode(self, mode: str) -> None:
+        if mode not in MODES:
+            raise ViewError(f"unknown mode {mode!r}")
+        self.mode = mode
+        self.panels.help.content = HELP[mode]
+        authoring = mode == MODES[1]
+        self.panels.goals_folder.visible = not authoring
+        self.panels.author_folder.visible = authoring
+        if authoring and self.draft is None:
+            self.draft = self.services.graphs.get(self.site.name).graph.copy()
+            self.dirty = False
+        self.selected = []
+        self.refresh()
+
+    # --- goals ----------------------------------------------------------------------------------
+
+    def add_goal(self, x: float, y: float) -> Mission:
+        """A goal at a map point: extends the current queued mission, or starts a new one."""
+        self._authorize()
+        missions = self.services.missions
+        goal = {"x": round(x, 3), "y": round(y, 3)}
+        current = self._current_mission()
+        if current is not None and current.state == "queued":
+            mission = missions.add_goals(current.id, [goal])
+        else:
+            mission = missions.create(self.site.name, [goal])
+        self.mission_id = mission.id
+        self.show_mission(mission)
+        return mission
+
+    def new_mission(self) -> None:
+        self.mission_id = None
+        self.show_mission(None)
+
+    def cancel_mission(self) -> None:
+        self._authorize()
+        current = self._current_mission()
+        if current is None:
+            raise ViewError("no mission to cancel")
+        self.show_mission(self.services.missions.cancel(current.id))
+
+    def _current_mission(self) -> Mission | None:
+        if self.mission_id is None:
+            return None
+        return self.services.store.get_mission(self.mission_id)
+
+    def show_mission(self, mission: Mission | None) -> None:
+        if mission is None:
+            self.panels.mission.content = "No mission yet: click on the ground to add a goal."
+            self.scene.show_route([])
+            self.scene.show_goals([])
+            return
+        lines = [f"**Mission {mission.id}** ({mission.state.value}), {len(mission.goals)} "
+                 f"goal(s):"]
+        for k, goal in enumerate(mission.goals):
+            label = goal["name"] or f"node {goal['node']}"
+            lines.append(f"{k + 1}. {label} (node {goal['node']})")
+        plan = mission.plan
+        lines.append(f"\nRoute {plan.get('length_m', 0):.0f} m, ETA "
+                     f"{_duration(plan.get('eta_s', 0))}")
+        self.panels.mission.content = "\n".join(lines)
+        self.scene.show_route([tuple(p) for p in plan.get("points", [])])
+        self.scene.show_goals([(g["x"], g["y"], g["name"] or f"node {g['node']}")
+                               for g in mission.goals])
+
+    # --- authoring ------------------------------------------------------------------------------
+
+    def _need_draft(self) -> NavGraph:
+        if self.draft is None:
+            raise ViewError("switch to 'Author graph' first")
+        return self.draft
+
+    def author_ray(self, origin, direction) -> None:
+        """A click while authoring: on a node selects it, elsewhere adds a node there."""
+        draft = self._need_draft()
+        node = self.scene.nearest_node_on_ray(draft, origin, direction)
+        if node is not None:
+            self.select(node)
+            return
+        hit = self.scene.pick(origin, direction)
+        if hit is not None:
+            self.add_node(float(hit[0]), float(hit[1]))
+
+    def add_node(self, x: float, y: float) -> int:
+        node = self._need_draft().add_node(round(x, 3), round(y, 3))
+        self._changed()
+        self.select(node.id)
+        return node.id
+
+    def select(self, node_id: int) -> None:
+        if node_id not in self._need_draft().nodes:
+            raise ViewError(f"no node {node_id}")
+        self.selected = [n for n in self.selected if n != node_id][-1:] + [node_id]
+        self.refresh()
+
+    def move_node(self, node_id: int, x: float, y: float) -> None:
+        self._need_draft().move_node(node_id, x, y)
+        self._changed()
+
+    def connect(self, both_ways: bool) -> list[int]:
+        a, b = self._pair()
+        draft = self._need_draft()
+        ids = [draft.add_edge(a, b).id]
+        if both_ways:
+            ids.append(draft.add_edge(b, a).id)
+        self._changed()
+        return ids
+
+    def delete_selected_node(self) -> None:
+        if not self.selected:
+            raise ViewError("select a node first")
+        self._need_draft().delete_node(self.selected.pop())
+        self._changed()
+
+    def delete_edges_between(self) -> int:
+        a, b = self._pair()
+        draft = self._need_draft()
+        edges = draft.edges_between(a, b)
+        if not edges:
+            raise ViewError(f"no edge between nodes {a} and {b}")
+        for edge_id in {e.id for e in edges}:
+            draft.delete_edge(edge_id)
+        self._changed()
+        return len(edges)
+
+    def set_edges_between(self, speed_limit: float, cost: float) -> None:
+        """Speed limit on the edges between the selection; cost > 0 fixes their cost."""
+        a, b = self._pair()
+        draft = self._need_draft()
+        edges = draft.edges_between(a, b)
+        if not edges:
+            raise ViewError(f"no edge between nodes {a} and {b}")
+        for edge in edges:
+            props = edge.properties
+            draft.update_edge(edge.id, metadata={"speed_limit": None if speed_limit >= 1 else
+                                                 round(speed_limit, 3)})
+            if cost > 0:
+                props.update(cost=float(cost), overridable=False)
+            else:
+                props.pop("cost", None)
+                props.pop("overridable", None)
+        self._changed()
+
+    def close_edges_between(self, closed: bool) -> None:
+        """Run-time closure of the saved edges between the selection (not a draft change)."""
+        self._authorize()
+        a, b = self._pair()
+        saved = self.services.graphs.get(self.site.name)
+        edges = saved.graph.edges_between(a, b)
+        if not edges:
+            raise ViewError(f"no saved edge between nodes {a} and {b}")
+        for edge_id in {e.id for e in edges}:
+            self.services.graphs.set_closed(self.site.name, edge_id, closed)
+
+    def set_goal_name(self, name: str) -> None:
+        if not self.selected:
+            raise ViewError("select a node first")
+        name = name.strip()
+        self._need_draft().update_node_metadata(
+            self.selected[-1], {"name": name or None, "goal": True if name else None})
+        self._changed()
+
+    def save(self) -> list[GraphProblem]:
+        """Hand the draft to the service; errors refuse it (shown), warnings are listed."""
+        self._authorize()
+        draft = self._need_draft()
+        try:
+            saved = self.services.graphs.replace(self.site.name, draft.doc,
+                                                 reason="authored in the 3D view")
+        except GraphRejected as err:
+            self.panels.problems.content = _problems_markdown(err.problems, "Not saved")
+            raise
+        self.draft = saved.graph.copy()
+        self.dirty = False
+        self.selected = [n for n in self.selected if n in self.draft.nodes]
+        self.panels.problems.content = _problems_markdown(
+            saved.problems, f"Saved as version {saved.version}")
+        self.refresh()
+        return saved.problems
+
+    def discard(self) -> None:
+        self.draft = self.services.graphs.get(self.site.name).graph.copy()
+        self.dirty = False
+        self.selected = []
+        self.panels.problems.content = "Draft discarded."
+        self.refresh()
+
+    def restore_previous(self) -> int:
+        """Restore the version saved before the current one; returns the version restored."""
+        self._authorize()
+        graphs = self.services.graphs
+        current = graphs.get(self.site.name).version
+        older = [v.version for v in graphs.versions(self.site.name)
+                 if current is None or v.version < current]
+        if not older:
+            raise ViewError("there is no earlier version")
+        saved = graphs.restore(self.site.name, older[0])
+        self.draft = saved.graph.copy() if self.draft is not None else None
+        self.dirty = False
+        self.panels.problems.content = f"Restored version {older[0]} (now version " \
+                                       f"{saved.version})."
+        self.refresh()
+        return older[0]
+
+    def _pair(self) -> tuple[int, int]:
+        if len(self.selected) != 2:
+            raise ViewError("select two nodes (click one, then the other)")
+        return self.selected[0], self.selected[1]
+
+    def _changed(self) -> None:
+        self.dirty = True
+        self.refresh()
+
+    # --- drawing --------------------------------------------------------------------------------
+
+    def refresh(self) -> None:
+        """Redraw the graph (the draft while authoring), the selection panel and the gizmo."""
+        saved = self.services.graphs.get(self.site.name)
+        authoring = self.mode == MODES[1] and self.draft is not None
+        graph = self.draft if authoring else saved.graph
+        self.scene.show_graph(graph, saved.router.closed_edges, tuple(self.selected))
+        self.panels.site.content = (
+            f"**{self.site.name}**: {self.site.description}  \n{len(saved.graph.nodes)} nodes, "
+            f"{len(saved.graph.edges)} edges, version {saved.version or '-'}")
+        if authoring:
+            state = "unsaved changes" if self.dirty else "no changes"
+            chosen = ", ".join(str(n) for n in self.selected) or "none"
+            self.panels.selection.content = f"Selected nodes: {chosen} ({state})"
+        self._place_gizmo(graph if authoring else None)
+        if not authoring:
+            self.show_mission(self._current_mission())
+
+    def _place_gizmo(self, graph: NavGraph | None) -> None:
+        if graph is None or not self.selected:
+            if self.gizmo is not None:
+                self.gizmo.remove()
+                self.gizmo = None
+            return
+        node = graph.nodes[self.selected[-1]]
+        position = (node.x, node.y, self.scene.ground_z(node.x, node.y) + 0.4)
+        if self.gizmo is None:
+            self.gizmo = self.server.scene.add_transform_controls(
+                "/author/gizmo", scale=2.0, active_axes=(True, True, False),
+                disable_rotations=True, position=position)
+            self.gizmo.on_update(lambda event: self._guard(self._dragged, event.phase))
+        else:
+            self.gizmo.position = position
+
+    def _dragged(self, phase: str) -> None:
+        """The gizmo moves the selected node: its sphere follows, its edges on release."""
+        if self.draft is None or not self.selected or self.gizmo is None:
+            return
+        x, y = (float(c) for c in self.gizmo.position[:2])
+        node_id = self.selected[-1]
+        self.draft.move_node(node_id, round(x, 3), round(y, 3))
+        self.dirty = True
+        if phase == "end":
+            self.refresh()
+        else:
+            self.scene.move_node_marker(self.draft, node_id)
+
+    def _graph_changed(self, site_name: str) -> None:
+        """The saved graph changed (here, or through the REST API)."""
+        if site_name != self.site.name:
+            return
+        with self._lock:
+            if self.draft is not None and not self.dirty:
+                self.draft = self.services.graphs.get(site_name).graph.copy()
+                self.selected = [n for n in self.selected if n in self.draft.nodes]
+            self.refresh()
+
+    def _set_camera(self) -> None:
+        b = self.site.bounds
+        cx, cy = (b.x_min + b.x_max) / 2, (b.y_min + b.y_max) / 2
+        span = max(b.x_max - b.x_min, b.y_max - b.y_min)
+        z = self.scene.ground_z(cx, cy)
+        self.scene.set_camera((cx, cy, z), (cx, cy - 0.45 * span, z + 0.6 * span))
+
+    def _notify(self, title: str, body: str, color: str) -> None:
+        log.info("%s: %s", title, body)
+        for client in self.server.get_clients().values():
+            client.add_notification(title, body, color=color, auto_close_seconds=6.0)
+
+
+def _duration(seconds: float) -> str:
+    minutes, secs = divmod(int(math.ceil(seconds)), 60)
+    return f"{minutes} min {secs:02d} s" if minutes else f"{secs} s"
+
+
+def _problems_markdown(problems: list[GraphProblem], title: str) -> str:
+    if not problems:
+        return f"**{title}**: no problems."
+    rows = [f"- {p.severity}: {p.message}" + (f" (id {p.feature_id})"
+                                              if p.feature_id is not None else "")
+            for p in problems[:30]]
+    more = f"\n- ... and {len(problems) - 30} more" if len(problems) > 30 else ""
+    return f"**{title}**:\n" + "\n".join(rows) + more
+

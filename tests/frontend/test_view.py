@@ -1,0 +1,173 @@
+"""The 3D view's actions without a browser: goals become missions, authoring goes through the
+service (validated, versioned), the token is asked for when the service is exposed."""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from app.services import Services
+from app.site_graphs import GraphRejected
+from frontend.view import DashboardView, ViewError
+from tests.navsite import free_port, service_settings
+
+
+@pytest.fixture
+def services(tmp_path):
+    services = Services.create(service_settings(tmp_path))
+    yield services
+    services.close()
+
+
+@pytest.fixture
+def view(services):
+    view = DashboardView(services, "test", port=free_port())
+    yield view
+    view.stop()
+
+
+def graph_on_disk(services: Services) -> dict:
+    return json.loads((services.settings.maps / "test" / "graph.geojson").read_text())
+
+
+def test_click_ray_on_the_ground_adds_goals_to_one_mission(view, services):
+    # A ray from above, aimed at (9.5, 9.0) on the ground: snaps to node 3 (10, 10).
+    view._on_click(type("Click", (), {"ray_origin": (9.5, -21.0, 40.0),
+                                      "ray_direction": (0.0, 0.6, -0.8)})())
+    missions, count = services.store.list_missions()
+    assert count == 1
+    goal = missions[0].goals[0]
+    assert goal["node"] == 3 and goal["requested"] == pytest.approx({"x": 9.5, "y": 9.0})
+    view.add_goal(0.5, 10.0)  # next to node 4: the same queued mission grows
+    mission = services.store.get_mission(missions[0].id)
+    assert [g["node"] for g in mission.goals] == [3, 4]
+    assert mission.plan["nodes"] == [1, 2, 3, 4]
+    assert "Mission" in view.panels.mission.content
+    view.new_mission()
+    view.add_goal(10.0, 0.0)
+    assert services.store.list_missions()[1] == 2
+
+
+def test_goal_far_from_the_graph_is_refused(view, services):
+    view._guard(view.add_goal, -19.0, 29.0)  # 26.2 m from node 4: beyond max_snap_m (25)
+    assert services.store.list_missions()[1] == 0
+
+
+def test_cancelled_mission_is_not_extended(view, services):
+    first = view.add_goal(10.0, 0.0)
+    view.cancel_mission()
+    second = view.add_goal(0.0, 11.0)
+    assert second.id != first.id
+    assert services.store.get_mission(first.id).state == "cancelled"
+
+
+def test_authoring_adds_nodes_and_edges_and_saves(view, services):
+    view.set_mode("Author graph")
+    a = view.add_node(5.0, -5.0)
+    view.select(2)  # selection is now [a, 2]
+    assert view.selected == [a, 2]
+    edges = view.connect(both_ways=True)
+    view.set_edges_between(speed_limit=0.5, cost=0.0)
+    view.set_goal_name("Kiosk")  # names node 2
+    assert graph_on_disk(services) == graph_on_disk(services)  # nothing saved yet
+    assert a not in {f["properties"]["id"] for f in graph_on_disk(services)["features"]}
+    problems = view.save()
+    saved = {f["properties"]["id"]: f["properties"] for f in graph_on_disk(services)["features"]}
+    assert a in saved and all(e in saved for e in edges)
+    assert saved[edges[0]]["metadata"] == {"speed_limit": 0.5}
+    assert saved[2]["metadata"] == {"name": "Kiosk", "goal": True}
+    assert not [p for p in problems if p.severity == "error"]
+    assert "Saved as version" in view.panels.problems.content
+    assert not view.dirty
+
+
+def test_rejected_save_shows_problems_and_changes_nothing(view, services):
+    before = graph_on_disk(services)
+    view.set_mode("Author graph")
+    view.draft.edges[0].properties["endid"] = 4242  # what a buggy edit could leave behind
+    with pytest.raises(GraphRejected):
+        view.save()
+    assert "dangling-edge" not in view.panels.problems.content  # messages, not codes
+    assert "4242" in view.panels.problems.content
+    assert graph_on_disk(services) == before
+
+
+def test_restore_previous_version_and_delete(view, services):
+    original = graph_on_disk(services)
+    view.set_mode("Author graph")
+    view.select(1)
+    view.select(2)
+    assert view.delete_edges_between() == 2
+    view.delete_selected_node()  # node 2 and its remaining edges
+    view.save()
+    assert 2 not in {f["properties"]["id"] for f in graph_on_disk(services)["features"]}
+    view.restore_previous()
+    assert graph_on_disk(services) == original
+    assert 2 in view.draft.nodes
+
+
+def test_author_clicks_select_nodes_or_add_them(view):
+    view.set_mode("Author graph")
+    # Straight down onto node 4 (0, 11): selects it; onto open ground: adds a node there.
+    view.author_ray((0.0, 11.0, 30.0), (0.0, 0.0, -1.0))
+    assert view.selected == [4]
+    view.author_ray((-10.0, 5.0, 30.0), (0.0, 0.0, -1.0))
+    new = view.selected[-1]
+    assert view.draft.nodes[new].x == -10.0 and view.selected == [4, new]
+    view.move_node(new, -9.0, 6.0)
+    assert (view.draft.nodes[new].x, view.draft.nodes[new].y) == (-9.0, 6.0)
+
+
+def test_changes_need_the_token_when_exposed(tmp_path):
+    services = Services.create(service_settings(tmp_path, host="0.0.0.0", token="s3cret"))
+    view = DashboardView(services, "test", host="127.0.0.1", port=free_port())
+    try:
+        with pytest.raises(ViewError, match="token"):
+            view.add_goal(10.0, 0.0)
+        view.panels.token.value = "s3cret"
+        assert view.add_goal(10.0, 0.0).goals[0]["node"] == 2
+    finally:
+        view.stop()
+        services.close()
+
+
+def test_rest_edits_show_up_in_the_view(view, services):
+    services.graphs.edit("test", lambda g: g.add_node(-5.0, -5.0), "test")
+    assert len(view.scene._node_ids) == 6
+    assert "6 nodes" in view.panels.site.content
+
+
+def test_view_builds_on_the_default_site(tmp_path):
+    """The real twin: static geometry merged by colour, the robot at the spawn, the graph."""
+    from app.settings import Settings
+
+    repo_maps = Path(__file__).resolve().parents[2] / "maps"
+    if not (repo_maps / "default" / "graph.geojson").is_file():
+        pytest.skip("the default site is not generated yet")
+    services = Services.create(Settings(maps=repo_maps, data_dir=tmp_path, _env_file=None))
+    view = DashboardView(services, "default", port=free_port(), environment_map=False)
+    try:
+        graph = services.graphs.get("default").graph
+        assert 3 <= len(view.scene.twin) <= 40  # merged by colour, not one mesh per geom
+        assert len(view.scene.caster.tris) > 1000
+        assert len(view.scene._node_ids) == len(graph.nodes)
+        base = next(f for f in view.scene.bodies.values() if f.name == "/robot/base")
+        spawn = services.graphs.site("default").spawn
+        assert base.position[:2] == pytest.approx([spawn.x, spawn.y], abs=0.05)
+        assert 0.3 < base.position[2] < 1.0
+    finally:
+        view.stop()
+        services.close()
+
+
+def test_dragging_the_gizmo_moves_the_selected_node(view):
+    view.set_mode("Author graph")
+    view.select(3)
+    assert view.gizmo is not None
+    view.gizmo.position = (12.0, 9.0, 0.4)
+    view._dragged("update")
+    view._dragged("end")
+    node = view.draft.nodes[3]
+    assert (node.x, node.y) == (12.0, 9.0) and view.dirty
+    edge = view.draft.edges_with_id(102)[0]  # 2 -> 3 follows its end node
+    assert edge.feature["geometry"]["coordinates"][0][-1] == [12.0, 9.0]
