@@ -13,6 +13,7 @@ the ground truth, against odometry alone and plain KISS-ICP odometry (no prescan
 
 import logging
 import time
+from collections import defaultdict
 from dataclasses import dataclass
 
 import mujoco
@@ -103,7 +104,7 @@ def scripted_trajectory(model: mujoco.MjModel, data: mujoco.MjData, route, cfg: 
     # Ground under the front and hind wheels -> base height and pitch
     heading = np.stack([np.cos(yaws), np.sin(yaws)], axis=1)
     front = _ground(model, data, np.stack([xs, ys], 1) + 0.3 * heading)
-    hind = _ground(model, data, np.stack([xs, ys], 1) - 0.3 * heading)
+    hind = _ground(model, data, np.stack([xs, ys], 1) - 0.3 * heading, start=front[0])
     alpha = dt / 0.15
     z, pitch = np.empty(len(xs)), np.empty(len(xs))
     zf, ph = (front[0] + hind[0]) / 2, 0.0
@@ -138,13 +139,18 @@ def _at(points, cum, s):
 _WORLD = np.array([1, 0, 0, 0, 0, 0], dtype=np.uint8)
 
 
-def _ground(model, data, xy: np.ndarray, top: float = 50.0) -> np.ndarray:
+def _ground(model, data, xy: np.ndarray, start: float | None = None,
+            clearance: float = 1.0) -> np.ndarray:
+    """Ground heights along a path, each cast from `clearance` above the previous one (so
+    that the path passes under roofs); the first from high above unless `start` is given."""
     out = np.empty(len(xy))
     geom = np.zeros(1, np.int32)
+    last = start
     for i, (x, y) in enumerate(xy):
+        top = 50.0 if last is None else last + clearance
         d = mujoco.mj_ray(model, data, np.array([x, y, top]), np.array([0.0, 0.0, -1.0]),
                           _WORLD, 1, -1, geom)
-        out[i] = top - d if d >= 0 else 0.0
+        out[i] = last = top - d if d >= 0 else 0.0
     return out
 
 
@@ -156,14 +162,27 @@ def true_terrain(model, data, xy: np.ndarray, ceiling: float) -> np.ndarray:
     down = np.array([0.0, 0.0, -1.0])
     for i, (x, y) in enumerate(xy):
         d_top = mujoco.mj_ray(model, data, np.array([x, y, 60.0]), down, _WORLD, 1, -1, g_top)
+        if d_top >= 0 and 60.0 - d_top > ceiling and _inside(model, data, g_top[0],
+                                                              np.array([x, y, ceiling])):
+            continue  # the ceiling is inside an obstacle (rays ignore the geom they start in)
         d_low = mujoco.mj_ray(model, data, np.array([x, y, ceiling]), down, _WORLD, 1, -1,
                               g_low)
-        if d_low < 0:
-            continue
-        if d_top >= 0 and 60.0 - d_top > ceiling and g_top[0] == g_low[0]:
-            continue  # the same geom above and below the ceiling: we are inside it
-        out[i] = ceiling - d_low
+        if d_low >= 0:
+            out[i] = ceiling - d_low
     return out
+
+
+def _inside(model, data, geom: int, point: np.ndarray) -> bool:
+    """Is a point inside a box, cylinder or sphere geom."""
+    local = data.geom_xmat[geom].reshape(3, 3).T @ (point - data.geom_xpos[geom])
+    size, kind = model.geom_size[geom], model.geom_type[geom]
+    if kind == mujoco.mjtGeom.mjGEOM_BOX:
+        return bool(np.all(np.abs(local) <= size))
+    if kind == mujoco.mjtGeom.mjGEOM_CYLINDER:
+        return bool(np.hypot(local[0], local[1]) <= size[0] and abs(local[2]) <= size[1])
+    if kind == mujoco.mjtGeom.mjGEOM_SPHERE:
+        return bool(np.linalg.norm(local) <= size[0])
+    return False
 
 
 def _site_pose(model: mujoco.MjModel, name: str) -> np.ndarray:
@@ -202,86 +221,87 @@ def _run(site: Site, model, data, index, traj: Trajectory, prescan: PrescanMap,
     top_mount = mounts[VLP16.name]
     localizer = Localizer(prescan, traj.pose(0), top_mount, LocalizerConfig())
     odometry, odometry_only = Odometry(), traj.pose(0)
-    kiss = _kiss_odometry()
+    kiss, kiss_origin = _kiss_odometry(), None
     emap, buffer = ElevationMap(), PeopleBuffer()
-    imu_noise = ImuNoise()
-    gyro_bias = rng.normal(0.0, cfg.gyro_turn_on_bias, 3)
+    noise = _OdometryNoise(cfg, rng)
     qpos = standing_qpos(model, index, 0.0, 0.0, 0.0, 0.0)
-    rows, kiss_errors, elevation_errors, elevation_all, kiss_ms, elev_ms = [], [], [], [], [], []
-    detections, kiss_origin = 0, None
+    rec: dict[str, list] = defaultdict(list)
     a = index.base_qpos_adr
     for k in range(len(traj.t) - 1):
         t = traj.t[k]
         # Kinematic playback: the base where the script puts it, people where they walk
         qpos[a:a + 3] = traj.position[k]
         mujoco.mju_mat2Quat(qpos[a + 3:a + 7], traj.rotation[k].ravel())
-        data.qpos[:] = qpos
-        data.time = t
+        data.qpos[:], data.time = qpos, t
         people.update(model, data)
         mujoco.mj_kinematics(model, data)
-        scans = {}
-        for name, lidar in lidars.items():
-            scan = lidar.update(model, data, t)
-            if scan is not None:
-                scans[name] = scan
+        # The LiDARs fire the columns due by now, from the poses of now
+        scans = {name: scan for name, lidar in lidars.items()
+                 if (scan := lidar.update(model, data, t)) is not None}
         # Odometry from a noisy gyro and a noisy base velocity, up to now
         if k > 0 and k % cfg.odometry_every == 0:
-            dt = cfg.odometry_every * rc.PHYSICS_DT
-            step = np.linalg.inv(traj.pose(k - cfg.odometry_every)) @ traj.pose(k)
-            gyro_bias += rng.normal(0.0, imu_noise.gyro_bias_walk * np.sqrt(dt), 3)
-            gyro = Rotation.from_matrix(step[:3, :3]).as_rotvec() / dt + gyro_bias \
-                + rng.normal(0.0, imu_noise.gyro_std, 3)
-            velocity = step[:3, 3] / dt * (1.0 + cfg.velocity_scale_error) \
-                + rng.normal(0.0, cfg.velocity_noise, 3)
-            odometry.update(gyro, velocity, dt)
+            odometry.update(*noise.sample(traj.pose(k - cfg.odometry_every), traj.pose(k)))
         if VLP16.name not in scans:
             continue
-        # One localization tick, at the end of the top LiDAR's sweep
-        top = scans[VLP16.name]
-        truth = traj.pose(k)
+        # Localize at the end of the top LiDAR's sweep; odometry alone and KISS-ICP beside it
+        top, truth = scans[VLP16.name], traj.pose(k)
         increment = odometry.increment()
         estimate = localizer.update(top.points, top.timestamps, increment)
         odometry_only = odometry_only @ increment.delta
         tic = time.perf_counter()
         kiss.register_frame(top.points, top.timestamps)
-        kiss_ms.append((time.perf_counter() - tic) * 1e3)
-        if kiss_origin is None:  # KISS-ICP starts at its first scan, given the true pose
-            kiss_origin = truth @ top_mount
+        rec["kiss_ms"].append((time.perf_counter() - tic) * 1e3)
+        kiss_origin = truth @ top_mount if kiss_origin is None else kiss_origin
         kiss_pose = kiss_origin @ kiss.last_pose @ np.linalg.inv(top_mount)
-        kiss_errors.append(np.linalg.norm(kiss_pose[:3, 3] - truth[:3, 3]))
         # Elevation map from the dome sweeps, placed with the estimated pose
         elapsed = 0.0
-        motion = increment.delta
         for name in (FRONT_DOME.name, REAR_DOME.name):
             if name in scans:
                 mount = mounts[name]
                 emap.update_scan(scans[name].points, scans[name].timestamps,
                                  estimate.pose @ mount,
-                                 np.linalg.inv(mount) @ motion @ mount,
+                                 np.linalg.inv(mount) @ increment.delta @ mount,
                                  estimate.pose[:3, 3], t)
                 elapsed += emap.update_ms
-        elev_ms.append(elapsed)
         # People: detections from the front camera, buffered in the map frame
         seen = detect_people(model, data, people.positions(t), rng)
-        detections += len(seen)
         buffer.update(base_to_map(seen, estimate.pose)[:, :2], t)
-        rows.append((t, *truth[:3, 3], yaw_of(truth), *estimate.pose[:3, 3],
-                     yaw_of(estimate.pose), *odometry_only[:3, 3], estimate.ms,
-                     estimate.status is Status.DEGENERATE, estimate.status is Status.LOST,
-                     estimate.accepted, estimate.health.degeneracy, estimate.health.fitness,
-                     *estimate.health.direction, *estimate.health.information.ravel()))
-        if len(rows) % cfg.elevation_eval_every == 0:
+        # Record the tick
+        for key, value in (("truth", truth), ("estimate", estimate.pose),
+                           ("odometry", odometry_only), ("kiss", kiss_pose),
+                           ("ms", estimate.ms), ("status", estimate.status),
+                           ("accepted", estimate.accepted), ("health", estimate.health),
+                           ("std", estimate.position_std), ("elevation_ms", elapsed),
+                           ("detections", len(seen))):
+            rec[key].append(value)
+        if len(rec["ms"]) % cfg.elevation_eval_every == 0:
             errors, every = _elevation_errors(model, data, emap, truth, people.positions(t))
-            elevation_errors.append(errors)
-            elevation_all.append(every)
-            if trace is not None:
-                trace.setdefault("maps", []).append((truth, emap.height.copy(), emap.origin))
-        if len(rows) % 100 == 0:
-            log.info("%d scans, %.0f m of %.0f", len(rows), t * cfg.speed, route_m)
+            rec["elevation_errors"].append(errors)
+            rec["elevation_all"].append(every)
+        if len(rec["ms"]) % 100 == 0:
+            log.info("%d scans, %.0f m of %.0f", len(rec["ms"]), t * cfg.speed, route_m)
     if trace is not None:
-        trace["rows"], trace["kiss"] = np.array(rows), np.array(kiss_errors)
-    return _figures(model, np.array(rows), kiss_errors, kiss_ms, elev_ms, elevation_errors,
-                    elevation_all, detections, cfg, route_m, load_s)
+        trace.update(rec)
+    return _figures(model, rec, cfg, route_m, load_s)
+
+
+class _OdometryNoise:
+    """Gyro and base-velocity samples of a motion step, with the bench's noise."""
+
+    def __init__(self, cfg: BenchConfig, rng: np.random.Generator):
+        self.cfg, self.rng, self.imu = cfg, rng, ImuNoise()
+        self.gyro_bias = rng.normal(0.0, cfg.gyro_turn_on_bias, 3)
+
+    def sample(self, before: np.ndarray, after: np.ndarray) -> tuple[np.ndarray, ...]:
+        cfg, rng = self.cfg, self.rng
+        dt = cfg.odometry_every * rc.PHYSICS_DT
+        step = np.linalg.inv(before) @ after
+        self.gyro_bias += rng.normal(0.0, self.imu.gyro_bias_walk * np.sqrt(dt), 3)
+        gyro = Rotation.from_matrix(step[:3, :3]).as_rotvec() / dt + self.gyro_bias \
+            + rng.normal(0.0, self.imu.gyro_std, 3)
+        velocity = step[:3, 3] / dt * (1.0 + cfg.velocity_scale_error) \
+            + rng.normal(0.0, cfg.velocity_noise, 3)
+        return gyro, velocity, dt
 
 
 def _elevation_errors(model, data, emap: ElevationMap, base: np.ndarray,
@@ -325,26 +345,35 @@ def _corridor(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
     return geom.pos[:2] - geom.size[:2], geom.pos[:2] + geom.size[:2]
 
 
-def _figures(model, rows, kiss_errors, kiss_ms, elev_ms, elevation_errors, elevation_all,
-             detections, cfg: BenchConfig, route_m: float, load_s: float) -> dict:
-    truth_xyz, truth_yaw = rows[:, 1:4], rows[:, 4]
-    est_xyz, est_yaw = rows[:, 5:8], rows[:, 8]
-    odom_xyz, ms = rows[:, 9:12], rows[:, 12]
-    degenerate, lost, accepted = rows[:, 13] > 0, rows[:, 14] > 0, rows[:, 15] > 0
-    errors = np.linalg.norm(est_xyz - truth_xyz, axis=1)
-    yaw_err = np.degrees(np.abs((est_yaw - truth_yaw + np.pi) % (2 * np.pi) - np.pi))
+def _figures(model, rec: dict[str, list], cfg: BenchConfig, route_m: float,
+             load_s: float) -> dict:
+    truth, estimate = np.array(rec["truth"]), np.array(rec["estimate"])
+    errors = np.linalg.norm(estimate[:, :3, 3] - truth[:, :3, 3], axis=1)
+    yaw = np.array([yaw_of(e) - yaw_of(t) for e, t in zip(estimate, truth, strict=True)])
+    yaw_err = np.degrees(np.abs((yaw + np.pi) % (2 * np.pi) - np.pi))
+
+    def ate(poses):
+        return round(float(np.linalg.norm(np.array(poses)[:, :3, 3] - truth[:, :3, 3],
+                                          axis=1).mean()), 4)
+
+    status = np.array([s.value for s in rec["status"]])
+    degenerate = status == Status.DEGENERATE.value
     lo, hi = _corridor(model)
-    xy = truth_xyz[:, :2]
+    xy = truth[:, :2, 3]
     inside = np.all((xy >= lo) & (xy <= hi), axis=1)
     outside = np.any((xy < lo - cfg.open_margin) | (xy > hi + cfg.open_margin), axis=1)
-    elevation = np.concatenate(elevation_errors) if elevation_errors else np.zeros(0)
-    elevation_every = np.concatenate(elevation_all) if elevation_all else np.zeros(0)
+    ms, elevation_ms = np.array(rec["ms"]), np.array(rec["elevation_ms"])
+    elevation = np.concatenate(rec["elevation_errors"] or [np.zeros(0)])
+    elevation_every = np.concatenate(rec["elevation_all"] or [np.zeros(0)])
 
     def ratio(mask, of):
         return round(float(mask[of].mean()), 4) if of.any() else None
 
+    def rmse(values):
+        return round(float(np.sqrt(np.mean(values ** 2))), 4) if len(values) else None
+
     return {
-        "route_m": round(route_m, 1), "scans": int(len(rows)),
+        "route_m": round(route_m, 1), "scans": int(len(ms)),
         "ate_mean_m": round(float(errors.mean()), 4),
         "ate_max_m": round(float(errors.max()), 4),
         "ate_corridor_mean_m": round(float(errors[inside].mean()), 4) if inside.any() else None,
@@ -354,20 +383,19 @@ def _figures(model, rows, kiss_errors, kiss_ms, elev_ms, elevation_errors, eleva
         "ms_per_scan_p95": round(float(np.percentile(ms, 95)), 2),
         "corridor_scans": int(inside.sum()),
         "corridor_flagged_ratio": ratio(degenerate, inside),
+        "open_scans": int(outside.sum()),
         "open_false_flag_ratio": ratio(degenerate, outside),
-        "lost_ratio": round(float(lost.mean()), 4),
-        "rejected_ratio": round(float(1.0 - accepted.mean()), 4),
-        "odometry_only_ate_mean_m": round(float(np.linalg.norm(odom_xyz - truth_xyz,
-                                                               axis=1).mean()), 4),
-        "kiss_icp_odometry_ate_mean_m": round(float(np.mean(kiss_errors)), 4),
-        "kiss_icp_odometry_ms_p50": round(float(np.percentile(kiss_ms, 50)), 2),
-        "elevation_update_ms": round(float(np.percentile(elev_ms, 50)), 2),
-        "elevation_update_ms_p95": round(float(np.percentile(elev_ms, 95)), 2),
-        "elevation_rmse_m": round(float(np.sqrt(np.mean(elevation ** 2))), 4)
-        if len(elevation) else None,
-        "elevation_rmse_incl_edges_m": round(float(np.sqrt(np.mean(elevation_every ** 2))), 4)
-        if len(elevation_every) else None,
+        "lost_ratio": ratio(status == Status.LOST.value, np.ones_like(inside)),
+        "rejected_ratio": round(1.0 - float(np.mean(rec["accepted"])), 4),
+        "position_std_max_m": round(float(np.max(rec["std"])), 4),
+        "odometry_only_ate_mean_m": ate(rec["odometry"]),
+        "kiss_icp_odometry_ate_mean_m": ate(rec["kiss"]),
+        "kiss_icp_odometry_ms_p50": round(float(np.percentile(rec["kiss_ms"], 50)), 2),
+        "elevation_update_ms": round(float(np.percentile(elevation_ms, 50)), 2),
+        "elevation_update_ms_p95": round(float(np.percentile(elevation_ms, 95)), 2),
+        "elevation_rmse_m": rmse(elevation),
+        "elevation_rmse_incl_edges_m": rmse(elevation_every),
         "elevation_cells_scored": int(len(elevation)),
-        "people_detections": int(detections),
+        "people_detections": int(np.sum(rec["detections"])),
         "setup_s": round(load_s, 1),
     }

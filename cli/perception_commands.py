@@ -36,10 +36,12 @@ def localize(map_path: Path = typer.Option(..., "--map", help="Map point cloud (
         fail(str(err))
     start = time.perf_counter()
     prescan = PrescanMap.from_points(map_points)
+    prepared = time.perf_counter()
     pose, health, status = register_once(prescan, scan_points, pose_from_xyz_rpy(*values))
     emit({"transform": np.round(pose, 6).tolist(), "fitness": round(health.fitness, 4),
           "rmse": round(health.rmse, 4) if np.isfinite(health.rmse) else None,
           "degeneracy": round(health.degeneracy, 4),
           "degenerate_direction": np.round(health.direction, 4).tolist(),
-          "status": status.value, "ms": round((time.perf_counter() - start) * 1e3, 1)},
-         as_json)
+          "status": status.value, "ms": round((time.perf_counter() - prepared) * 1e3, 1),
+          "map_ms": round((prepared - start) * 1e3, 1), "map_points": int(len(map_points)),
+          "scan_points": int(len(scan_points))}, as_json)

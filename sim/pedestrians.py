@@ -16,6 +16,7 @@ from sim.site import PedestrianRoute
 
 PERSON_RADIUS = 0.3
 PERSON_HEIGHT = 1.7
+STEP_UP = 1.5  # m: how far above their last footing a person can step onto
 _WORLD_ONLY = np.array([1, 0, 0, 0, 0, 0], dtype=np.uint8)
 
 
@@ -65,19 +66,25 @@ class Pedestrians:
         return out
 
     def update(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """Move every person to where their route puts them at data.time, on the ground."""
+        """Move every person to where their route puts them at data.time, on the ground.
+
+        The ground is probed from 1.5 m above the person's last footing, so that people walk
+        up ramps and stairs but under roofs, never onto them.
+        """
         if not self._mocap_ids:
             return
         geomid = np.zeros(1, dtype=np.int32)
         for mocap, (x, y) in zip(self._mocap_ids, self.positions(data.time), strict=True):
-            ground = _ground_height(model, data, x, y, geomid)
+            footing = data.mocap_pos[mocap][2] - PERSON_HEIGHT / 2
+            ground = _ground_height(model, data, x, y, footing + STEP_UP, geomid)
             data.mocap_pos[mocap] = (x, y, ground + PERSON_HEIGHT / 2)
 
 
-def _ground_height(model, data, x: float, y: float, geomid: np.ndarray) -> float:
-    dist = mujoco.mj_ray(model, data, np.array([x, y, 50.0]), np.array([0.0, 0.0, -1.0]),
-                         _WORLD_ONLY, 1, -1, geomid)
-    return 50.0 - dist if dist >= 0 else 0.0
+def _ground_height(model, data, x: float, y: float, probe_from: float,
+                   geomid: np.ndarray) -> float:
+    dist = mujoco.mj_ray(model, data, np.array([x, y, probe_from]),
+                         np.array([0.0, 0.0, -1.0]), _WORLD_ONLY, 1, -1, geomid)
+    return probe_from - dist if dist >= 0 else 0.0
 
 
 @dataclass(frozen=True)

@@ -32,6 +32,8 @@ _WORLD_ONLY = np.array([1, 0, 0, 0, 0, 0], dtype=np.uint8)
 # 10 ms (2 cm at 2 m/s) while each mj_multiRay call, whose set-up cost grows with the number
 # of geoms, covers 36 deg of the sweep.
 LIDAR_STEP_DIVIDER = 4
+# Walkable surfaces of a site lie below this height of its map frame; roofs and canopies above.
+GROUND_PROBE_HEIGHT = 3.5
 SOLVER_ITERATIONS = 4
 SOLVER_LS_ITERATIONS = 8
 
@@ -98,13 +100,17 @@ def build_model(site: Site, with_people: bool = True) -> mujoco.MjModel:
         raise SiteError(f"{site.world_path}: cannot compose with the robot: {err}") from err
 
 
-def ground_height(model: mujoco.MjModel, data: mujoco.MjData, x: float, y: float) -> float:
-    """Height of the static twin under (x, y), 0 where nothing is hit."""
+def ground_height(model: mujoco.MjModel, data: mujoco.MjData, x: float, y: float,
+                  probe_from: float = GROUND_PROBE_HEIGHT) -> float:
+    """Height of the walkable surface of the static twin under (x, y); 0 where nothing is hit.
+
+    The ray starts at `probe_from` (m, map frame), not high in the sky: under the arcade roof
+    (4 m) or a tree's crown the ground, not the roof, is what a robot or a person stands on.
+    """
     geomid = np.zeros(1, dtype=np.int32)
-    top = 100.0
-    dist = mujoco.mj_ray(model, data, np.array([x, y, top]), np.array([0.0, 0.0, -1.0]),
+    dist = mujoco.mj_ray(model, data, np.array([x, y, probe_from]), np.array([0.0, 0.0, -1.0]),
                          _WORLD_ONLY, 1, -1, geomid)
-    return top - dist if dist >= 0 else 0.0
+    return probe_from - dist if dist >= 0 else 0.0
 
 
 def standing_qpos(model: mujoco.MjModel, index: RobotIndex, x: float, y: float, yaw: float,

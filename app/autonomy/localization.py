@@ -3,16 +3,18 @@
 Per scan (`Localizer.update`): prior = last estimate x odometry increment; deskew the sweep
 with the odometry motion (`kiss_icp.preprocess`); downsample; register against the prescan
 (`kiss_icp.registration`, the prescan loaded once into a `VoxelHashMap` and never updated);
-judge the result (`assess`): inlier fitness, point-to-plane RMSE, and degeneracy, the smallest
-eigenvalue of the translation block of the point-to-plane Hessian per inlier, computed with
-the prescan's normals (about 0.24 in open streets, 0.03 in a 2 m corridor).
+judge the result (`assess`, on raw points at the sensor's own density): inlier fitness,
+point-to-plane RMSE, and degeneracy, the smallest eigenvalue of the translation block of the
+point-to-plane Hessian per inlier, computed with the prescan's normals (about 0.2 in open
+streets, 0.03 in the default site's 2.5 m arcade).
 
 Statuses: OK; DEGENERATE(direction): the scan barely constrains the position along
-`direction`, so that component comes mostly from odometry (a scalar Kalman update weighing the
-odometry's uncertainty against the scan's information along it) and the others from the scan;
-LOST after
-`max_rejections` scans in a row were rejected (too large a correction, too few inliers), after
-which every scan tries registrations on a grid around the dead-reckoned pose until one fits.
+`direction`, so that component leans on odometry (a scalar Kalman update that weighs the
+prior's uncertainty against the information the registration's own correspondences carry
+along it: none in a closed corridor, so odometry alone) and the others come from the scan;
+LOST after `max_rejections` scans in a row were rejected (a correction beyond the gate, which
+follows the prior's uncertainty, or fitness too low), after which every scan tries
+registrations on a grid around the dead-reckoned pose until one fits.
 """
 
 import enum
@@ -38,10 +40,12 @@ class LocalizerConfig(BaseModel):
     """m: voxel of the KISS-ICP map (correspondences are searched in the 27 around a point)."""
     max_points_per_voxel: int = 12
     scan_voxel_size: float = 0.6
-    """m: each scan is thinned to one point per voxel of this size before registration."""
+    """m: each scan is thinned to one point per voxel of this size before registration..."""
+    max_points: int = 800
+    """...and then to at most this many points, evenly picked (the time budget)."""
     min_range: float = 0.6
     max_range: float = 60.0
-    max_iterations: int = 5
+    max_iterations: int = 3
     """KISS-ICP iterations per scan (the odometry prior is close; refinement follows)."""
     convergence: float = 1e-3
     threads: int = 1
@@ -55,6 +59,8 @@ class LocalizerConfig(BaseModel):
     refine_kernel: float = 0.1
     inlier_distance: float = 0.2
     """m: a scan point within this of the prescan surface counts as an inlier."""
+    health_points: int = 1500
+    """raw scan points (random, at the sensor's own density) on which health is judged."""
     min_fitness: float = 0.6
     fitness_drop: float = 0.8
     """a scan is rejected when its fitness falls below this fraction of the recent average."""
@@ -62,10 +68,15 @@ class LocalizerConfig(BaseModel):
     independent_fraction: float = 0.05
     """share of the scan's planar inliers counted as independent measurements when weighing
     the scan against odometry along a weak direction (residuals are correlated)."""
+    information_floor: float = 0.02
+    """per inlier: what noisy normals give any direction; information below it counts as none."""
     fix_std: float = 0.01
     """m: position uncertainty after a well-constrained scan."""
     max_correction_m: float = 0.3
-    """m: largest correction of the odometry prior accepted from one scan."""
+    """m: largest correction of the odometry prior accepted from one scan..."""
+    correction_floor_m: float = 0.05
+    correction_sigmas: float = 5.0
+    """...and below that, at most floor + sigmas x the prior's position uncertainty."""
     max_correction_deg: float = 3.0
     max_rejections: int = 5
     reloc_radius: float = 3.0
@@ -75,6 +86,8 @@ class LocalizerConfig(BaseModel):
     reloc_refine: int = 6
     """candidates of the grid (best coarse fitness first) refined by a full registration."""
     reloc_min_fitness: float = 0.6
+    reloc_every: int = 5
+    """while LOST, scans between two relocalization attempts (each costs ~10 registrations)."""
 
 
 class Status(enum.StrEnum):
@@ -110,6 +123,9 @@ class Estimate:
     """False when the scan was rejected and the pose comes from odometry alone."""
     relocalized: bool = False
     ms: float = 0.0
+    position_std: float = 0.0
+    """m: the localizer's position uncertainty along its worst direction after this scan
+    (grows while scans are rejected or degenerate: the signal for 'localization degraded')."""
 
     @property
     def direction(self) -> np.ndarray | None:
@@ -197,13 +213,14 @@ def assess(prescan: PrescanMap, points_map: np.ndarray, inlier_distance: float) 
 
 
 def refine(prescan: PrescanMap, source: np.ndarray, pose: np.ndarray, distance: float,
-           iterations: int, kernel: float) -> np.ndarray:
+           iterations: int, kernel: float) -> tuple[np.ndarray, np.ndarray]:
     """Point-to-plane Gauss-Newton steps on the prescan normals (source in the base frame).
 
     KISS-ICP matches points to points, which on a sampled map leaves centimetres of grain;
-    a couple of point-to-plane steps from its result remove it.
+    a couple of point-to-plane steps from its result remove it. Returns the pose and the
+    translation information sum(n n^T) of the last step's correspondences.
     """
-    pose = pose.copy()
+    pose, information = pose.copy(), np.zeros((3, 3))
     for _ in range(iterations):
         points = transform(source, pose)
         dist, idx = prescan.tree.query(points, distance_upper_bound=distance)
@@ -219,7 +236,21 @@ def refine(prescan: PrescanMap, source: np.ndarray, pose: np.ndarray, distance: 
         step = -np.linalg.solve(hessian, jac.T @ (w * r))
         rot = Rotation.from_rotvec(step[3:]).as_matrix()
         pose = se3(rot @ pose[:3, :3], rot @ pose[:3, 3] + step[:3])
-    return pose
+        information = n.T @ n
+    return pose, information
+
+
+def subsample(points: np.ndarray, count: int, rng: np.random.Generator) -> np.ndarray:
+    """At most `count` points picked at random: the sensor's own density, for health."""
+    if len(points) <= count:
+        return points
+    return points[np.sort(rng.choice(len(points), count, replace=False))]
+
+
+def thin(points: np.ndarray, voxel: float, max_points: int) -> np.ndarray:
+    """One point per voxel, then every k-th so that at most `max_points` remain."""
+    sampled = voxel_down_sample(points, voxel)
+    return sampled[:: max(1, int(np.ceil(len(sampled) / max_points)))]
 
 
 def transform(points: np.ndarray, pose: np.ndarray) -> np.ndarray:
@@ -251,7 +282,9 @@ class Localizer:
         self.rejections = 0
         self.status = Status.OK
         self.recent_fitness: float | None = None  # running average over accepted scans
+        self.lost_scans = 0
         self.covariance = np.eye(3) * cfg.fix_std ** 2  # of the position, map frame
+        self.rng = np.random.default_rng(0)
 
     def update(self, points: np.ndarray, timestamps: np.ndarray,
                increment: OdometryIncrement) -> Estimate:
@@ -261,51 +294,63 @@ class Localizer:
         prior = self.pose @ increment.delta
         rot = self.pose[:3, :3]
         self.covariance = self.covariance + rot @ increment.covariance[:3, :3] @ rot.T
+        predicted = self.covariance
         # Deskew the sweep with the odometry motion, expressed in the sensor frame
         motion = np.linalg.inv(self.sensor_pose) @ increment.delta @ self.sensor_pose
         frame = self.preprocessor.preprocess(points, timestamps, motion)
         # Voxelize, and move the points into the base frame
-        source = transform(voxel_down_sample(frame, cfg.scan_voxel_size), self.sensor_pose)
+        source = transform(thin(frame, cfg.scan_voxel_size, cfg.max_points), self.sensor_pose)
+        sample = transform(subsample(frame, cfg.health_points, self.rng), self.sensor_pose)
         if self.status is Status.LOST:
-            return self._relocalize(source, prior, start)
+            self.lost_scans += 1
+            if (self.lost_scans - 1) % cfg.reloc_every == 0:
+                return self._relocalize(source, sample, prior, start)
+            self.pose = prior
+            return Estimate(prior.copy(), Status.LOST, assess(self.prescan, transform(
+                sample, prior), cfg.inlier_distance), accepted=False,
+                ms=(time.perf_counter() - start) * 1e3, position_std=self._std())
         # Register against the prescan from the prior: KISS-ICP, then point-to-plane steps
         pose = self._align(source, prior, cfg.max_correspondence, cfg.kernel)
-        pose = refine(self.prescan, source, pose, cfg.refine_distance, cfg.refine_iterations,
-                      cfg.refine_kernel)
-        # Health of the registered scan
-        health = assess(self.prescan, transform(source, pose), cfg.inlier_distance)
+        pose, information = refine(self.prescan, source, pose, cfg.refine_distance,
+                                   cfg.refine_iterations, cfg.refine_kernel)
+        # Health of the registered scan, on raw points
+        health = assess(self.prescan, transform(sample, pose), cfg.inlier_distance)
         # Degenerate: along the weak direction, odometry weighed against the scan's information
         status = Status.DEGENERATE if health.degeneracy < cfg.degeneracy_threshold else Status.OK
         covariance = np.eye(3) * cfg.fix_std ** 2
         if status is Status.DEGENERATE:
-            pose, covariance = self._blend_weak(prior, pose, health)
+            pose, covariance = self._blend_weak(prior, pose, health, information)
         # Gate: reject poor fits and implausible corrections
-        accepted = self._fits(health.fitness) and self._plausible(prior, pose)
+        accepted = self._fits(health.fitness) and self._plausible(prior, pose, predicted)
         # Update step: the new estimate, rejections counted towards LOST
         self.rejections = 0 if accepted else self.rejections + 1
         if accepted:
             self._remember(health.fitness)
             self.covariance = covariance
         if self.rejections >= cfg.max_rejections:
-            status = Status.LOST
+            status, self.lost_scans = Status.LOST, 0
         self.pose, self.status = (pose if accepted else prior), status
         return Estimate(self.pose.copy(), status, health, accepted,
-                        ms=(time.perf_counter() - start) * 1e3)
+                        ms=(time.perf_counter() - start) * 1e3, position_std=self._std())
 
     def _align(self, source: np.ndarray, guess: np.ndarray, max_corr: float, kernel: float,
                registration: Registration | None = None) -> np.ndarray:
         return (registration or self.registration).align_points_to_map(
             source, self.prescan.voxels, guess, max_corr, kernel)
 
-    def _blend_weak(self, prior: np.ndarray, pose: np.ndarray, health: Health
-                    ) -> tuple[np.ndarray, np.ndarray]:
-        """Scalar Kalman update along the weak direction; the scan alone elsewhere."""
+    def _blend_weak(self, prior: np.ndarray, pose: np.ndarray, health: Health,
+                    information: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Scalar Kalman update along the weak direction; the scan alone elsewhere.
+
+        `information`: sum(n n^T) of the registration's own correspondences, which is what
+        the scan's estimate along the weak direction rests on.
+        """
         cfg, weak = self.config, health.direction
         variance = float(weak @ self.covariance @ weak)
-        # The scan's variance along the weak direction, from its (deflated) information
-        info = max(cfg.independent_fraction * float(weak @ health.information @ weak), 1e-9)
-        scan_variance = max(health.rmse, 0.02) ** 2 / info
-        gain = variance / (variance + scan_variance)
+        # The scan's information along it, above the noise floor and deflated for correlation
+        excess = float(weak @ information @ weak) - cfg.information_floor * np.trace(information)
+        info = cfg.independent_fraction * max(excess, 0.0)
+        gain = variance * info / (variance * info + max(health.rmse, 0.02) ** 2)
         correction = pose[:3, 3] - prior[:3, 3]
         along = weak @ correction
         blended = pose.copy()
@@ -323,41 +368,53 @@ class Localizer:
         recent = self.recent_fitness
         self.recent_fitness = fitness if reset or recent is None else 0.9 * recent + 0.1 * fitness
 
-    def _plausible(self, prior: np.ndarray, pose: np.ndarray) -> bool:
+    def _plausible(self, prior: np.ndarray, pose: np.ndarray, covariance: np.ndarray) -> bool:
+        cfg = self.config
         correction = np.linalg.inv(prior) @ pose
         angle = np.degrees(np.linalg.norm(Rotation.from_matrix(correction[:3, :3]).as_rotvec()))
-        return (np.linalg.norm(correction[:3, 3]) <= self.config.max_correction_m
-                and angle <= self.config.max_correction_deg)
+        sigma = float(np.sqrt(np.linalg.eigvalsh(covariance)[-1]))
+        gate = min(cfg.max_correction_m, cfg.correction_floor_m + cfg.correction_sigmas * sigma)
+        return np.linalg.norm(correction[:3, 3]) <= gate and angle <= cfg.max_correction_deg
 
-    def _relocalize(self, source: np.ndarray, guess: np.ndarray, start: float) -> Estimate:
-        """LOST: score a grid of poses around the dead-reckoned one, refine the best few."""
+    def _relocalize(self, source: np.ndarray, sample: np.ndarray, guess: np.ndarray,
+                    start: float) -> Estimate:
+        """LOST: score a grid of poses around the dead-reckoned one, refine the best few.
+
+        A result is taken only where the geometry is unambiguous (not degenerate: along a
+        corridor every shift fits alike); among near-equal fits, the one nearest the guess.
+        """
         cfg = self.config
         candidates = grid_candidates(guess, cfg.reloc_radius, cfg.reloc_step,
                                      cfg.reloc_yaw_deg, cfg.reloc_yaw_step_deg)
         probe = source[:: max(1, len(source) // 300)]
         coarse = [assess(self.prescan, transform(probe, c), 2 * cfg.inlier_distance).fitness
                   for c in candidates]
-        best, best_health = None, None
+        results = []
         for i in np.argsort(coarse)[::-1][: cfg.reloc_refine]:
             pose = self._align(source, candidates[i], 2 * cfg.max_correspondence, 2 * cfg.kernel,
                                self.thorough)
             pose = self._align(source, pose, cfg.max_correspondence, cfg.kernel, self.thorough)
-            pose = refine(self.prescan, source, pose, cfg.refine_distance,
-                          cfg.refine_iterations + 1, cfg.refine_kernel)
-            health = assess(self.prescan, transform(source, pose), cfg.inlier_distance)
-            if best_health is None or health.fitness > best_health.fitness:
-                best, best_health = pose, health
-        found = best_health.fitness >= cfg.reloc_min_fitness
-        status = Status.LOST
+            pose, _ = refine(self.prescan, source, pose, cfg.refine_distance,
+                             cfg.refine_iterations + 1, cfg.refine_kernel)
+            results.append((pose, assess(self.prescan, transform(sample, pose),
+                                         cfg.inlier_distance)))
+        top = max(h.fitness for _, h in results)
+        best, best_health = min(
+            ((p, h) for p, h in results if h.fitness >= top - 0.02),
+            key=lambda r: np.linalg.norm(r[0][:3, 3] - guess[:3, 3]))
+        found = best_health.fitness >= cfg.reloc_min_fitness and \
+            best_health.degeneracy >= cfg.degeneracy_threshold
+        status = Status.OK if found else Status.LOST
         if found:
-            status = Status.OK if best_health.degeneracy >= cfg.degeneracy_threshold \
-                else Status.DEGENERATE
             self.rejections = 0
             self._remember(best_health.fitness, reset=True)
             self.covariance = np.eye(3) * cfg.fix_std ** 2
         self.pose, self.status = (best if found else guess), status
         return Estimate(self.pose.copy(), status, best_health, accepted=found, relocalized=found,
-                        ms=(time.perf_counter() - start) * 1e3)
+                        ms=(time.perf_counter() - start) * 1e3, position_std=self._std())
+
+    def _std(self) -> float:
+        return float(np.sqrt(np.linalg.eigvalsh(self.covariance)[-1]))
 
 
 def grid_candidates(center: np.ndarray, radius: float, step: float, yaw_deg: float,
@@ -379,14 +436,16 @@ def register_once(prescan: PrescanMap, points: np.ndarray, initial: np.ndarray,
     """One scan against a map, coarse to fine, from an initial guess (map <- scan)."""
     cfg = config or LocalizerConfig()
     registration = Registration(100, 1e-4, cfg.threads)
-    source = voxel_down_sample(np.asarray(points, dtype=np.float64), cfg.scan_voxel_size)
+    source = thin(np.asarray(points, dtype=np.float64), cfg.scan_voxel_size, 4 * cfg.max_points)
     pose = np.asarray(initial, dtype=float)
     for scale in (4.0, 2.0, 1.0):
         pose = registration.align_points_to_map(source, prescan.voxels, pose,
                                                 scale * cfg.max_correspondence,
                                                 scale * cfg.kernel)
-    pose = refine(prescan, source, pose, cfg.refine_distance, 3, cfg.refine_kernel)
-    health = assess(prescan, transform(source, pose), cfg.inlier_distance)
+    pose, _ = refine(prescan, source, pose, cfg.refine_distance, 3, cfg.refine_kernel)
+    sample = subsample(np.asarray(points, dtype=np.float64), cfg.health_points,
+                       np.random.default_rng(0))
+    health = assess(prescan, transform(sample, pose), cfg.inlier_distance)
     if health.fitness < cfg.min_fitness:
         status = Status.LOST
     elif health.degeneracy < cfg.degeneracy_threshold:

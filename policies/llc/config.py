@@ -56,10 +56,10 @@ class LLCEnvConfig:
     knee_threshold: float = 0.2  # rad, soft limit distance from straight
     # Command curriculum: commands are drawn from scale x the full ranges; the scale grows by
     # a step whenever finished episodes track well on average, and shrinks when they do not.
-    command_scale_start: float = 0.3
+    command_scale_start: float = 0.5
     command_scale_step: float = 0.01
-    command_success_up: float = 0.5
-    command_success_down: float = 0.2
+    command_success_up: float = 0.3
+    command_success_down: float = 0.1
     terrain_seed: int = 0
     seed: int = 0
     num_threads: int = 2

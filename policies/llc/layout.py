@@ -13,7 +13,7 @@ from sim.robot import constants as rc
 
 NUM_ACTIONS = 16  # 12 leg joint position targets, then 4 wheel velocity targets
 LEG_ACTION_SCALE = 0.5  # rad: target = default + scale * action
-WHEEL_ACTION_SCALE = 20.0  # rad/s per unit action
+WHEEL_ACTION_SCALE = 10.0  # rad/s per unit action (1.4 m/s)
 NOMINAL_BASE_HEIGHT = 0.56  # m, subtracted from the height scan
 NUM_HEIGHTS = LLC_NUM_WHEELS * LLC_POINTS_PER_WHEEL  # 208
 

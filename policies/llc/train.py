@@ -28,10 +28,13 @@ log = logging.getLogger(__name__)
 class TeacherTrainConfig:
     iterations: int = 2000
     max_wall_s: float = 2 * 3600.0
-    num_steps_per_env: int = 24
-    save_interval: int = 20
+    # 48 steps x 512 robots = 24.6k samples per update (4 minibatches of 6k): with fewer,
+    # the minibatch gradients were so noisy that the adaptive schedule drove the learning
+    # rate down to 5e-5 to hold the KL target.
+    num_steps_per_env: int = 48
+    save_interval: int = 10
     hidden_dims: tuple[int, ...] = (512, 256, 128)
-    init_std: float = 0.5
+    init_std: float = 0.3
     learning_rate: float = 1e-3
     num_learning_epochs: int = 5
     num_mini_batches: int = 4
@@ -127,9 +130,17 @@ def _command_line() -> str:
     return " ".join(shlex.quote(a) for a in [Path(sys.argv[0]).name, *sys.argv[1:]])
 
 
-def _train(runner, cfg, run_dir: Path, export, resume: bool) -> dict:
+def training_state_path(out: Path) -> Path:
+    """Where the full training state (policy, critic, optimizer) is kept beside a checkpoint,
+    so that a later sitting on a fresh clone resumes where this one stopped."""
+    return out.with_name(out.stem + "_training_state.pt")
+
+
+def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool) -> dict:
     """Chunks of `save_interval` iterations until done or out of wall-clock; export each."""
     latest = _latest(run_dir) if resume else None
+    if latest is None and resume and training_state_path(out).is_file():
+        latest = training_state_path(out)  # a fresh clone: continue the committed run
     if latest is not None:
         log.info("resuming from %s", latest)
         runner.load(str(latest))
@@ -144,6 +155,7 @@ def _train(runner, cfg, run_dir: Path, export, resume: bool) -> dict:
         export(runner, {"iterations": runner.current_learning_iteration,
                         "env_steps": runner.current_learning_iteration * env_steps_per_it,
                         "wall_clock_s_this_sitting": round(elapsed)})
+        runner.save(str(training_state_path(out)))
         log.info("iteration %d, %.0f s", runner.current_learning_iteration, elapsed)
         if elapsed > cfg.max_wall_s:
             log.info("wall-clock budget reached")
@@ -166,7 +178,7 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
                          "config": asdict(cfg), "curriculum": env.curriculum.state(),
                          **progress})
 
-    return _train(runner, cfg, run_dir, export, resume)
+    return _train(runner, cfg, run_dir, out, export, resume)
 
 
 def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = None,
@@ -179,9 +191,10 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
     env = LLCEnv(cfg.env)
     runner = DistillationRunner(env, student_runner_cfg(cfg, teacher["architecture"]),
                                 log_dir=str(run_dir))
-    if _latest(run_dir) is None or not resume:
-        runner.alg.load({"actor_state_dict": teacher["state_dict"]}, None, strict=True)
     out = out or CHECKPOINT_DIR / "llc_student.pt"
+    fresh = _latest(run_dir) is None and not training_state_path(out).is_file()
+    if fresh or not resume:
+        runner.alg.load({"actor_state_dict": teacher["state_dict"]}, None, strict=True)
     arch = student_architecture(cfg)
 
     def export(r, progress):
@@ -189,7 +202,7 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
                         {"kind": "llc_student", "command": _command_line(),
                          "config": asdict(cfg), "teacher": cfg.teacher_checkpoint, **progress})
 
-    return _train(runner, cfg, run_dir, export, resume)
+    return _train(runner, cfg, run_dir, out, export, resume)
 
 
 def with_overrides(cfg, **env_overrides):

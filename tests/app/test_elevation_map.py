@@ -110,3 +110,17 @@ def test_sampling_the_hlc_layout(mapped):
     filled = mapped.sample_layout(hlc_base_scan_offsets(), 0.0, 0.0, 0.0, fill=-1.0)
     assert np.all(filled[~np.isfinite(grid.ravel())] == -1.0)
     assert mapped.update_ms < 50.0
+
+
+def test_a_sweep_taken_while_moving_is_deskewed():
+    """A sensor moving 1 m along x during its sweep: the sweep lands where the wall is."""
+    emap = ElevationMap()
+    # A wall top at x = 2 m, seen at t = 0 (0.0 s into the sweep) and t = 1 (its end); in the
+    # sensor frame the same point reads 1 m closer at the end of the sweep
+    points = np.array([[2.0, 0.0, -0.3], [1.0, 0.1, -0.3]])
+    times = np.array([0.0, 0.1])
+    motion = pose_from_xyz_rpy(1.0, 0.0, 0.0)  # the sensor's motion over the sweep
+    end_pose = pose_from_xyz_rpy(1.0, 0.0, 0.56)  # map <- sensor at the end of the sweep
+    emap.update_scan(points, times, end_pose, motion, end_pose[:3, 3], stamp=0.1)
+    # both readings land on x = 2 m (deskewed into the sensor frame at the sweep's end)
+    assert emap.sample(np.array([[2.0, 0.0], [2.0, 0.1]])) == pytest.approx([0.26, 0.26])

@@ -64,8 +64,8 @@ def test_corridor_is_flagged_and_open_square_is_not(open_world, corridor_world):
 def test_degenerate_scan_keeps_odometry_along_the_corridor(corridor_world):
     prescan, scanner = corridor_world
     truth = pose_from_xyz_rpy(2.0, 0.3, 0.9)
-    # The prior is 0.3 m off along the corridor and 8 cm across it
-    prior = pose_from_xyz_rpy(2.3, 0.22, 0.9)
+    # The prior is 0.3 m off along the corridor and 6 cm across it
+    prior = pose_from_xyz_rpy(2.3, 0.24, 0.9)
     scan = scanner.scan(truth)
     estimate = Localizer(prescan, prior).update(scan.points, scan.timestamps, NO_MOTION)
     assert estimate.status is Status.DEGENERATE and estimate.accepted

@@ -15,6 +15,7 @@ from policies.llc.train import (
     TeacherTrainConfig,
     train_student,
     train_teacher,
+    training_state_path,
     with_overrides,
 )
 
@@ -49,9 +50,13 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     assert meta["kind"] == "llc_teacher" and meta["env_steps"] == 2 * 4 * 8
     assert meta["layout"] == json.loads(json.dumps(layout.layout_signature()))
 
-    # resume: a second call continues from the saved run instead of starting over
+    # resume: a second sitting continues instead of starting over, from the run folder or,
+    # on a fresh clone without it, from the training state kept beside the checkpoint
+    assert training_state_path(teacher_out).is_file()
     more = replace(teacher_cfg, iterations=3)
     assert train_teacher(more, tmp_path / "teacher_run", teacher_out)["iterations"] == 3
+    more = replace(teacher_cfg, iterations=4)
+    assert train_teacher(more, tmp_path / "fresh_clone_run", teacher_out)["iterations"] == 4
 
     student_cfg = with_overrides(replace(StudentTrainConfig(), iterations=2, save_interval=1,
                                          num_steps_per_env=4, gradient_length=4,

@@ -152,3 +152,21 @@ def test_wheels_feel_the_lower_friction_of_grass(site):
     assert len(frictions) >= 4
     assert frictions == pytest.approx([model.geom_friction[grass][0]] * len(frictions))
     assert model.geom_friction[grass][0] == pytest.approx(0.45)
+
+
+def test_ground_under_the_arcade_roof_is_its_floor(site, model_data):
+    from sim.pedestrians import PERSON_HEIGHT
+    from sim.world import World, ground_height
+
+    model, data = model_data
+    block = _geom_box(model, "block_2_0")
+    floor = block[0][2] + block[1][2]
+    assert ground_height(model, data, 27.5, -53.5) == pytest.approx(floor)
+    world = World(site, lidars=())
+    walker = [r.name for r in site.pedestrians].index("arcade_walker")
+    mocap = world.model.body(f"person_{walker}").mocapid[0]
+    for _ in range(int(15.0 / 0.02)):  # 15 s: from the west end through the arcade
+        world.step(8)
+        x = world.data.mocap_pos[mocap][0]
+        if 13.0 < x < 42.0:  # under the roof
+            assert world.data.mocap_pos[mocap][2] == pytest.approx(floor + PERSON_HEIGHT / 2)
