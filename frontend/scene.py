@@ -19,6 +19,7 @@ from frontend.meshes import (
     sphere,
     static_meshes,
 )
+from sim.robot.constants import GROUP_CANOPY, GROUP_WORLD
 
 NODE_RADIUS = 0.8  # m: nodes must read at city scale
 NODE_LIFT = 0.85  # m: centre height, the spheres stand on the ground
@@ -42,9 +43,10 @@ class DashboardScene:
         scene.configure_environment_map("city" if environment_map else None,
                                         environment_intensity=0.35)
         scene.configure_default_lights(enabled=True, cast_shadow=False)
-        self.twin = static_meshes(model, data, group=0)
-        self.caster = RayCaster(self.twin)
-        for i, mesh in enumerate(self.twin):
+        self.twin = static_meshes(model, data, group=GROUP_WORLD)
+        self.caster = RayCaster(self.twin)  # clicks go through the tree crowns to the ground
+        canopies = static_meshes(model, data, group=GROUP_CANOPY)
+        for i, mesh in enumerate(self.twin + canopies):
             scene.add_mesh_simple(f"/twin/{i}", mesh.vertices, mesh.faces, color=mesh.rgb255,
                                   opacity=None if mesh.rgba[3] >= 1 else mesh.rgba[3],
                                   flat_shading=True, side="double")

@@ -145,6 +145,9 @@ def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool) -> dict:
         log.info("resuming from %s", latest)
         runner.load(str(latest))
         runner.current_learning_iteration += 1
+        if hasattr(runner.alg, "schedule"):  # PPO: keep the adapted learning rate, which
+            # would otherwise restart at the configured one and upset the resumed policy
+            runner.alg.learning_rate = runner.alg.optimizer.param_groups[0]["lr"]
     start = time.time()
     env_steps_per_it = cfg.num_steps_per_env * cfg.env.num_envs
     while runner.current_learning_iteration < cfg.iterations:

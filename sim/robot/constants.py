@@ -26,12 +26,14 @@ FRONT_CAMERA_SITE = "front_camera"
 ACCEL_SENSOR = "imu_accel"
 GYRO_SENSOR = "imu_gyro"
 
-# Geom groups: the LiDARs see groups 0 (the static twin) and 3 (people), never the robot.
+# Geom groups: the LiDARs see groups 0 (the static twin), 3 (people) and 4 (canopies: tree
+# crowns, seen but never stood on), never the robot. Ground probes look at group 0 only.
 GROUP_WORLD = 0
 GROUP_ROBOT_COLLISION = 1
 GROUP_ROBOT_VISUAL = 2
 GROUP_PEOPLE = 3
-LIDAR_GEOMGROUP = np.array([1, 0, 0, 1, 0, 0], dtype=np.uint8)
+GROUP_CANOPY = 4
+LIDAR_GEOMGROUP = np.array([1, 0, 0, 1, 1, 0], dtype=np.uint8)
 
 # Physical constants.
 WHEEL_RADIUS = 0.14

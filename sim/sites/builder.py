@@ -66,10 +66,10 @@ class TwinBuilder:
             size=[float(radius), float(height / 2), 0.0], material=material,
             friction=list(self.surfaces[material].friction), priority=1)
 
-    def sphere(self, x, y, z, radius, material: str) -> None:
+    def sphere(self, x, y, z, radius, material: str, group: int = 0) -> None:
         self.spec.worldbody.add_geom(name=self._name(None, material), type=SPHERE,
                                      pos=[float(x), float(y), float(z)],
-                                     size=[float(radius), 0, 0], material=material)
+                                     size=[float(radius), 0, 0], material=material, group=group)
 
     def ramp(self, start_xy, yaw: float, run: float, rise: float, width: float, z0: float,
              material: str, thickness: float = 0.3, name: str | None = None) -> None:

@@ -17,6 +17,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from sim.robot.constants import GROUP_CANOPY
 from sim.sites.builder import Surface, TwinBuilder
 from sim.sites.nav_graph import NavGraphBuilder
 
@@ -28,6 +29,7 @@ SIDEWALK = 4.0
 PATH_OFFSET = 2.0  # graph runs along the middle of the sidewalk
 ROBOT_WIDTH = 0.57  # wheel to wheel, from sim/robot
 GATE_WIDTH = ROBOT_WIDTH + 0.2
+CAR_OCCUPANCY = 0.6  # share of the kerbside parking slots taken
 
 SURFACES = {
     "asphalt": Surface((0.22, 0.23, 0.25, 1), (0.9, 0.02, 0.002)),
@@ -41,6 +43,8 @@ SURFACES = {
     "wood": Surface((0.5, 0.35, 0.2, 1)),
     "foliage": Surface((0.2, 0.45, 0.2, 1)),
     "water": Surface((0.3, 0.5, 0.75, 1)),
+    **{f"car{i}": Surface(c, (0.6, 0.02, 0.002)) for i, c in enumerate(
+        [(0.7, 0.1, 0.1, 1), (0.15, 0.2, 0.45, 1), (0.85, 0.85, 0.85, 1), (0.1, 0.1, 0.1, 1)])},
     **{f"facade{i}": Surface(c) for i, c in enumerate(
         [(0.82, 0.76, 0.65, 1), (0.7, 0.72, 0.75, 1), (0.78, 0.62, 0.52, 1),
          (0.9, 0.88, 0.82, 1), (0.6, 0.55, 0.5, 1)])},
@@ -83,17 +87,34 @@ class City:
         self.curbs[(ci, ri)] = curb
         self.twin.slab(x0, x1, y0, y1, curb, "sidewalk", z_bottom=-0.1,
                        name=f"block_{ci}_{ri}")
-        self.street_poles(x0, x1, y0, y1, curb)
+        self.street_furniture(x0, x1, y0, y1, curb)
         return x0, x1, y0, y1, curb
 
-    def street_poles(self, x0, x1, y0, y1, z0) -> None:
-        """Lamp posts 0.6 m in from the curb, every 15 m, clear of the corners."""
-        for x in np.arange(x0 + 7.5, x1 - 5.0, 15.0):
-            for y in (y0 + 0.6, y1 - 0.6):
-                self.twin.cylinder(x, y, z0, 5.0, 0.08, "metal")
-        for y in np.arange(y0 + 7.5, y1 - 5.0, 15.0):
-            for x in (x0 + 0.6, x1 - 0.6):
-                self.twin.cylinder(x, y, z0, 5.0, 0.08, "metal")
+    def street_furniture(self, x0, x1, y0, y1, z0) -> None:
+        """What lines a real street, clear of the corners where the crossings are: lamp posts
+        and trees 0.6 m in from the curb (alternating every 7.5 m) and cars parked at the curb.
+        It also gives the LiDAR something to hold on to along flat facades."""
+        t = self.twin
+        for along, fixed, horizontal in ((np.arange(x0 + 7.5, x1 - 5.0, 7.5), (y0, y1), True),
+                                         (np.arange(y0 + 7.5, y1 - 5.0, 7.5), (x0, x1), False)):
+            for k, a in enumerate(along):
+                for edge, inward in ((fixed[0], 1.0), (fixed[1], -1.0)):
+                    b = edge + inward * 0.6
+                    x, y = (a, b) if horizontal else (b, a)
+                    if k % 2 == 0:
+                        t.cylinder(x, y, z0, 5.0, 0.08, "metal")
+                    else:
+                        t.cylinder(x, y, z0, 3.0, 0.15, "wood")
+                        t.sphere(x, y, z0 + 4.2, 1.2, "foliage", group=GROUP_CANOPY)
+            for edge, outward in ((fixed[0], -1.0), (fixed[1], 1.0)):
+                for a in np.arange(along[0] if len(along) else 0, along[-1] if len(along) else 0,
+                                   6.5):
+                    if self.rng.random() > CAR_OCCUPANCY:
+                        continue
+                    b = edge + outward * 1.2
+                    cx, cy = (a, b) if horizontal else (b, a)
+                    t.box((cx, cy, 0.75), (2.25, 0.9, 0.75) if horizontal else (0.9, 2.25, 0.75),
+                          f"car{self.rng.integers(0, 4)}")
 
     def ring(self, ci: int, ri: int, goal_side: str | None = None, goal_name: str = "",
              extra: dict[str, list[tuple[float, float, dict]]] | None = None) -> dict[str, int]:
@@ -146,7 +167,7 @@ class City:
         self.curbs[(ci, ri)] = curb
         t, g = self.twin, self.graph
         t.slab(x0, x1, y0, y1, curb, "paving", z_bottom=-0.1, name="plaza")
-        self.street_poles(x0, x1, y0, y1, curb)
+        self.street_furniture(x0, x1, y0, y1, curb)
         cx = (x0 + x1) / 2
         t.cylinder(cx, 0.0, curb, 0.6, 3.0, "stone", name="fountain")
         t.cylinder(cx, 0.0, curb + 0.6, 0.05, 2.7, "water")
@@ -163,7 +184,7 @@ class City:
             t.cylinder(bx, y0 + 0.8, curb, 0.9, 0.1, "metal")
         for tx, ty in ((-44, 6), (-11, -4)):
             t.cylinder(tx, ty, curb, 3.0, 0.15, "wood")
-            t.sphere(tx, ty, curb + 4.0, 1.5, "foliage")
+            t.sphere(tx, ty, curb + 4.0, 1.5, "foliage", group=GROUP_CANOPY)
         ring = self.ring(ci, ri)
         fn = g.goal(cx, 5.5, "Plaza fountain", surface="paving")
         fs = g.node(cx, -5.5, surface="paving")
@@ -254,7 +275,7 @@ class City:
                name="hill_20deg")
         for ty in (6.0, -6.0):
             t.cylinder(85.0, ty, top, 3.0, 0.15, "wood")
-            t.sphere(85.0, ty, top + 4.0, 1.6, "foliage")
+            t.sphere(85.0, ty, top + 4.0, 1.6, "foliage", group=GROUP_CANOPY)
         ring = self.ring(ci, ri)
         wb = g.node(75.0 - west_run - 1.0, 0.0, surface="sidewalk")
         wt = g.node(76.5, 0.0, surface="grass")

@@ -56,9 +56,16 @@ def test_graph_size_and_goals_spread(graph):
 
 
 def _height(model, data, x, y, top):
+    """Height of what a robot meets at (x, y): canopies (tree crowns, the arcade roof) above
+    3.5 m are looked under, everything else (a wall, a bench) counts."""
     gid = np.zeros(1, dtype=np.int32)
-    return top - mujoco.mj_ray(model, data, np.array([x, y, top]), np.array([0, 0, -1.0]),
-                               _WORLD, 1, -1, gid)
+    h = top - mujoco.mj_ray(model, data, np.array([x, y, top]), np.array([0, 0, -1.0]),
+                            _WORLD, 1, -1, gid)
+    canopy = model.geom_matid[gid[0]] == model.material("foliage").id or (
+        model.geom(int(gid[0])).name == "arcade_roof")
+    if h > 3.5 and canopy:
+        return _height(model, data, x, y, 3.5)
+    return h
 
 
 def test_every_edge_is_traversable_by_the_robot(model_data, graph):
@@ -69,7 +76,7 @@ def test_every_edge_is_traversable_by_the_robot(model_data, graph):
         a = np.array(nodes[e["startid"]]["geometry"]["coordinates"])
         b = np.array(nodes[e["endid"]]["geometry"]["coordinates"])
         meta = e.get("metadata", {})
-        top = 3.5 if meta.get("surface") == "arcade" else 40.0  # under the arcade roof
+        top = 40.0
         axis = (b - a) / np.linalg.norm(b - a)
         side = np.array([-axis[1], axis[0]]) * 0.3
         samples = [a + t * (b - a) for t in np.linspace(0, 1, int(np.linalg.norm(b - a) / 0.2))]
