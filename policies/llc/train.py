@@ -5,6 +5,7 @@ exported to `policies/checkpoints/` with its metadata after every chunk of itera
 """
 
 import glob
+import json
 import logging
 import re
 import shlex
@@ -136,6 +137,17 @@ def training_state_path(out: Path) -> Path:
     return out.with_name(out.stem + "_training_state.pt")
 
 
+def save_training_state(runner, out: Path, cfg) -> None:
+    """The full runner state (rsl-rl format) and a metadata file saying what it is."""
+    path = training_state_path(out)
+    runner.save(str(path))
+    path.with_suffix(".json").write_text(json.dumps({
+        "kind": "rsl-rl training state", "policy_checkpoint": out.name,
+        "iteration": runner.current_learning_iteration, "config": asdict(cfg),
+        "resume": "citynav train ... resumes from this file when its run folder is absent"},
+        indent=1, default=str) + "\n")
+
+
 def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool) -> dict:
     """Chunks of `save_interval` iterations until done or out of wall-clock; export each."""
     latest = _latest(run_dir) if resume else None
@@ -158,7 +170,7 @@ def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool) -> dict:
         export(runner, {"iterations": runner.current_learning_iteration,
                         "env_steps": runner.current_learning_iteration * env_steps_per_it,
                         "wall_clock_s_this_sitting": round(elapsed)})
-        runner.save(str(training_state_path(out)))
+        save_training_state(runner, out, cfg)
         log.info("iteration %d, %.0f s", runner.current_learning_iteration, elapsed)
         if elapsed > cfg.max_wall_s:
             log.info("wall-clock budget reached")

@@ -53,6 +53,7 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     # resume: a second sitting continues instead of starting over, from the run folder or,
     # on a fresh clone without it, from the training state kept beside the checkpoint
     assert training_state_path(teacher_out).is_file()
+    assert training_state_path(teacher_out).with_suffix(".json").is_file()
     more = replace(teacher_cfg, iterations=3)
     assert train_teacher(more, tmp_path / "teacher_run", teacher_out)["iterations"] == 3
     more = replace(teacher_cfg, iterations=4)
