@@ -1,5 +1,6 @@
 """`citynav train llc-teacher | llc-student`: training with progress, checkpoints and resume."""
 
+from dataclasses import replace
 from pathlib import Path
 from typing import Annotated
 
@@ -27,7 +28,7 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
 
     cfg = with_overrides(TeacherTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
     if iterations is not None:
-        cfg = type(cfg)(**{**cfg.__dict__, "iterations": iterations})
+        cfg = replace(cfg, iterations=iterations)
     emit(train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh), as_json)
 
 
@@ -46,5 +47,5 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
     if teacher is not None:
         changes["teacher_checkpoint"] = str(teacher)
     if changes:
-        cfg = type(cfg)(**{**cfg.__dict__, **changes})
+        cfg = replace(cfg, **changes)
     emit(train_student(cfg, run_dir or RUNS / "llc_student", out, resume=not fresh), as_json)

@@ -39,7 +39,7 @@ SOLVER_LS_ITERATIONS = 8
 
 
 @contextmanager
-def _quiet_attach():
+def quiet_attach():
     """Silence MuJoCo's expected warnings about attaching the robot without a name prefix
     and about keeping the site's options (they are set explicitly in `build_spec`)."""
     previous = mujoco.get_mju_user_warning()
@@ -83,7 +83,7 @@ def build_spec(site: Site, with_people: bool = True) -> mujoco.MjSpec:
     robot = mujoco.MjSpec.from_file(robot_xml_path())
     for key in list(robot.keys):  # the robot's own keyframe does not fit the composed qpos
         robot.delete(key)
-    with _quiet_attach():  # names stay unprefixed: constants.py holds them as they are
+    with quiet_attach():  # names stay unprefixed: constants.py holds them as they are
         spec.worldbody.add_frame().attach_body(robot.body(rc.BASE_BODY), "", "")
     if with_people:
         Pedestrians(site.pedestrians).add_to_spec(spec)
@@ -92,7 +92,7 @@ def build_spec(site: Site, with_people: bool = True) -> mujoco.MjSpec:
 
 def build_model(site: Site, with_people: bool = True) -> mujoco.MjModel:
     try:
-        with _quiet_attach():
+        with quiet_attach():
             return build_spec(site, with_people).compile()
     except SiteError:
         raise

@@ -20,7 +20,7 @@ from policies.llc.terrain import BORDER, LEVELS, TILE, TYPES, Terrain
 from sim.actuators import NUM_LEG, ActuatorModel
 from sim.robot import constants as rc
 from sim.robot import robot_xml_path
-from sim.world import _quiet_attach, configure_physics, standing_qpos
+from sim.world import configure_physics, quiet_attach, standing_qpos
 
 
 def build_training_model(terrain: Terrain) -> mujoco.MjModel:
@@ -30,7 +30,7 @@ def build_training_model(terrain: Terrain) -> mujoco.MjModel:
     robot = mujoco.MjSpec.from_file(robot_xml_path())
     for key in list(robot.keys):
         robot.delete(key)
-    with _quiet_attach():
+    with quiet_attach():
         spec.worldbody.add_frame().attach_body(robot.body(rc.BASE_BODY), "", "")
         return spec.compile()
 
