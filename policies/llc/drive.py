@@ -22,14 +22,15 @@ HEIGHT_NOISE = 0.02
 _WORLD_ONLY = np.array([1, 0, 0, 0, 0, 0], dtype=np.uint8)
 
 
-def twin_ground(model: mujoco.MjModel, data: mujoco.MjData):
-    """ground(xy) -> z of the static twin under each (..., 2) point, by vertical rays."""
+def twin_ground(model: mujoco.MjModel, data: mujoco.MjData, base_z_adr: int):
+    """ground(xy) -> z of the static twin under each (..., 2) point, by vertical rays cast
+    from 3 m above the base (under roofs and crowns, not onto them)."""
     geomid = np.zeros(1, dtype=np.int32)
     down = np.array([0.0, 0.0, -1.0])
 
     def ground(xy: np.ndarray) -> np.ndarray:
         flat = np.asarray(xy, float).reshape(-1, 2)
-        top = float(data.qpos[2]) + 3.0
+        top = float(data.qpos[base_z_adr]) + 3.0
         z = np.empty(len(flat))
         for i, (x, y) in enumerate(flat):
             d = mujoco.mj_ray(model, data, np.array([x, y, top]), down, _WORLD_ONLY, 1, -1,
@@ -61,7 +62,7 @@ class LLCRunner:
         self.imu = Imu(world.model, seed=seed)
         self.encoders = JointEncoders(self.rl.index, seed=seed + 1)
         self.rng = np.random.default_rng(seed + 2)
-        self.ground = twin_ground(world.model, world.data)
+        self.ground = twin_ground(world.model, world.data, self.rl.index.base_qpos_adr + 2)
         self.actions = np.zeros((1, layout.NUM_ACTIONS))
 
     def observation(self, command: np.ndarray) -> np.ndarray:
