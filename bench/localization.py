@@ -62,6 +62,9 @@ class BenchConfig:
     elevation_eval_every: int = 50
     """scans between two elevation-map evaluations against the true terrain."""
     open_margin: float = 5.0
+    edge_margin_cells: int = 2
+    """elevation RMSE leaves out cells this close (in cells) to a step of more than 5 cm: the
+    range noise (2 cm) spreads a wall's returns 5-10 cm into the cells beside it."""
     """m: scans this far outside the corridor's footprint count as open streets."""
     seed: int = 0
 
@@ -275,7 +278,8 @@ def _run(site: Site, model, data, index, traj: Trajectory, prescan: PrescanMap,
                            ("detections", len(seen))):
             rec[key].append(value)
         if len(rec["ms"]) % cfg.elevation_eval_every == 0:
-            errors, every = _elevation_errors(model, data, emap, truth, people.positions(t))
+            errors, every = _elevation_errors(model, data, emap, truth, people, t,
+                                              cfg.edge_margin_cells)
             rec["elevation_errors"].append(errors)
             rec["elevation_all"].append(every)
         if len(rec["ms"]) % 100 == 0:
@@ -304,32 +308,46 @@ class _OdometryNoise:
         return gyro, velocity, dt
 
 
-def _elevation_errors(model, data, emap: ElevationMap, base: np.ndarray,
-                      people_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Map minus true terrain on observed cells: away from edges and people; and all."""
+def _elevation_errors(model, data, emap: ElevationMap, base: np.ndarray, people: Pedestrians,
+                      t: float, margin: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """Map minus true terrain on observed cells: away from edges and people; and all.
+
+    "Away from people": more than 1 m from everyone now and from everyone at the time the cell
+    was last measured (a cell measured with a person on it, then hidden behind them, still
+    holds the person; that is the map's memory, not a terrain error)."""
     observed = np.isfinite(emap.height)
     centres = emap.cell_centers()
     ceiling = base[2, 3] + emap.config.max_height_above_base
     truth = np.full(emap.height.shape, np.nan)
     # The truth on observed cells and their neighbours (to find edges)
-    near = _neighbourhood(np.pad(observed, 1)).any(axis=0)
+    near = _neighbourhood(np.pad(observed, margin), margin).any(axis=0)
     truth[near] = true_terrain(model, data, centres[near], ceiling)
-    stack = _neighbourhood(np.pad(truth, 1, constant_values=np.nan))
+    stack = _neighbourhood(np.pad(truth, margin, constant_values=np.nan), margin)
     with np.errstate(invalid="ignore"):
         flat = (np.nanmax(stack, axis=0) - np.nanmin(stack, axis=0) <= 0.05) & \
             np.isfinite(stack).all(axis=0)
-    away = np.ones_like(observed)
-    for px, py in people_xy:
-        away &= np.hypot(centres[..., 0] - px, centres[..., 1] - py) > 1.0
+    away = ~_near_people(centres, people.positions(t))
+    for stamp in np.unique(emap.stamp[observed]):
+        at = emap.stamp == stamp
+        away[at] &= ~_near_people(centres[at], people.positions(stamp))
     every = observed & np.isfinite(truth) & away
     good = every & flat
     return emap.height[good] - truth[good], emap.height[every] - truth[every]
 
 
-def _neighbourhood(padded: np.ndarray) -> np.ndarray:
-    """(9, n, n): each cell's 3 x 3 neighbourhood, from a layer padded by one cell."""
-    n0, n1 = padded.shape[0] - 2, padded.shape[1] - 2
-    return np.stack([padded[i:i + n0, j:j + n1] for i in range(3) for j in range(3)])
+def _near_people(xy: np.ndarray, people_xy: np.ndarray) -> np.ndarray:
+    """Which of the points (..., 2) lie within 1 m of a person."""
+    near = np.zeros(xy.shape[:-1], dtype=bool)
+    for px, py in people_xy:
+        near |= np.hypot(xy[..., 0] - px, xy[..., 1] - py) <= 1.0
+    return near
+
+
+def _neighbourhood(padded: np.ndarray, radius: int = 1) -> np.ndarray:
+    """((2r+1)^2, n, n): each cell's neighbourhood of radius r, from a layer padded by r."""
+    w = 2 * radius + 1
+    n0, n1 = padded.shape[0] - w + 1, padded.shape[1] - w + 1
+    return np.stack([padded[i:i + n0, j:j + n1] for i in range(w) for j in range(w)])
 
 
 def _kiss_odometry() -> KissICP:

@@ -4,10 +4,13 @@ A square grid in the map frame, axis-aligned, centred on the robot and shifted b
 as it moves, with three layers: height, height variance and the time of the last update.
 Each update bins the points of the dome LiDARs (already in the map frame, placed with the
 estimated pose): per cell, the mean height of the points within `top_band` of the highest
-(the terrain's top surface, not a wall's foot) is one measurement, whose variance follows the
-range and the number of points. It is fused into the cell with a scalar Kalman update, or
-replaces the cell when they disagree beyond `outlier_gate` sigmas (something moved). Points
-above the base by more than `max_height_above_base` (ceilings, canopies) are left out.
+supported point (the terrain's top surface, not a wall's foot; "supported": with at least
+`min_support` points of the cell within `top_band` below it, so that the few range-noise
+points a nearby wall spills into a ground cell do not raise it) is one measurement, whose
+variance follows the range and the number of points. It is fused into the cell with a
+scalar Kalman update, or replaces the cell when they disagree beyond `outlier_gate` sigmas
+(something moved). Points above the base by more than `max_height_above_base` (ceilings,
+canopies) are left out.
 Sampling reads the height at map-frame points, for the policies' scan layouts.
 """
 
@@ -38,7 +41,10 @@ class ElevationMapConfig(BaseModel):
     outlier_gate: float = 4.0
     """sigmas: a measurement this far from a cell replaces it instead of being fused."""
     top_band: float = 0.08
-    """m: per cell, points this close below the highest one are averaged."""
+    """m: per cell, points this close below the highest supported one are averaged."""
+    min_support: int = 3
+    """points (itself included) within `top_band` below a point for it to define the top;
+    cells with fewer points in a sweep use their highest point."""
     max_height_above_base: float = 1.2
     """m: points higher than this above the base are ignored (ceilings, canopies)."""
     max_range: float = 6.0
@@ -111,10 +117,9 @@ class ElevationMap:
         ranges = np.linalg.norm(points[keep] - np.broadcast_to(sensor_origins, points.shape)[keep],
                                 axis=1)
         cell = ij[:, 0] * self.size + ij[:, 1]
-        # Per cell: the top surface, the mean of the points near the highest one
-        top = np.full(self.size * self.size, -np.inf)
-        np.maximum.at(top, cell, z)
-        near_top = z >= top[cell] - cfg.top_band
+        # Per cell: the top surface, the mean of the points near the highest supported one
+        top = _supported_top(cell, z, self.size * self.size, cfg.top_band, cfg.min_support)
+        near_top = (z >= top[cell] - cfg.top_band) & (z <= top[cell])
         cell, z, ranges = cell[near_top], z[near_top], ranges[near_top]
         count = np.bincount(cell, minlength=top.size)
         seen = np.flatnonzero(count)
@@ -152,6 +157,30 @@ class ElevationMap:
                       fill: float = np.nan) -> np.ndarray:
         """Heights at a policy layout's base-frame offsets (see `policies.observations`)."""
         return self.sample(to_map_frame(offsets, x, y, yaw), fill)
+
+
+def _supported_top(cell: np.ndarray, z: np.ndarray, num_cells: int, band: float,
+                   min_support: int) -> np.ndarray:
+    """Per cell, the highest z with at least `min_support` of the cell's points within `band`
+    below it (itself included); the highest z where the cell has fewer points than that."""
+    top = np.full(num_cells, -np.inf)
+    if not len(z):
+        return top
+    order = np.lexsort((z, cell))  # by cell, then height
+    c, h = cell[order], z[order]
+    # rank of each point among its cell's points at or above (height - band)
+    start = np.searchsorted(c, c, side="left")  # first point of each point's cell
+    key = c * 1e4 + (h - h.min())  # cells apart by more than any height span
+    lower = np.searchsorted(key, c * 1e4 + (h - h.min()) - band, side="left")
+    support = np.arange(len(h)) - np.maximum(lower, start) + 1
+    count = np.bincount(c, minlength=num_cells)
+    ok = (support >= min_support) | (count[c] < min_support)
+    np.maximum.at(top, c[ok], h[ok])
+    # cells whose points are all unsupported (scattered): their highest point
+    scattered = np.isinf(top) & (count > 0)
+    if scattered.any():
+        np.maximum.at(top, c[scattered[c]], h[scattered[c]])
+    return top
 
 
 def _shift(layer: np.ndarray, shift: np.ndarray, empty: float) -> None:

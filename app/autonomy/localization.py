@@ -6,7 +6,7 @@ with the odometry motion (`kiss_icp.preprocess`); downsample; register against t
 judge the result (`assess`, on raw points at the sensor's own density): inlier fitness,
 point-to-plane RMSE, and degeneracy, the smallest eigenvalue of the translation block of the
 point-to-plane Hessian per inlier, computed with the prescan's normals (about 0.2 in open
-streets, 0.03 in the default site's 2.5 m arcade).
+squares, 0.08-0.1 in street canyons, 0.03 in the default site's 2.5 m arcade).
 
 Statuses: OK; DEGENERATE(direction): the scan barely constrains the position along
 `direction`, so that component leans on odometry (a scalar Kalman update that weighs the
@@ -44,7 +44,9 @@ class LocalizerConfig(BaseModel):
     max_points: int = 800
     """...and then to at most this many points, evenly picked (the time budget)."""
     min_range: float = 0.6
-    max_range: float = 60.0
+    max_range: float = 100.0
+    """m: the VLP-16's range. Cropping at 60 m cut the far facades that pin a street canyon
+    along its axis (degeneracy 0.08 instead of 0.12 in the default site's x = 7 m street)."""
     max_iterations: int = 3
     """KISS-ICP iterations per scan (the odometry prior is close; refinement follows)."""
     convergence: float = 1e-3
@@ -64,7 +66,15 @@ class LocalizerConfig(BaseModel):
     min_fitness: float = 0.6
     fitness_drop: float = 0.8
     """a scan is rejected when its fitness falls below this fraction of the recent average."""
-    degeneracy_threshold: float = 0.1
+    degeneracy_threshold: float = 0.065
+    """below it a scan is degenerate. On the default site's bench route the arcade's
+    interior reads 0.02-0.05 and the open streets 0.08 and more (canyons along flat
+    facades 0.08-0.10, squares 0.2): 0.1 flagged 4 % of the open-street scans."""
+    degenerate_hold_scans: int = 15
+    """the DEGENERATE status holds for this many scans after the last degenerate one (1.5 s
+    at 10 Hz): leaving a corridor, the position along its axis carried by odometry is confirmed
+    by 1.5 s of well-constrained scans before the flag clears, and the flag does not
+    flicker at the corridor's mouth. Only the status holds: those scans correct fully."""
     independent_fraction: float = 0.05
     """share of the scan's planar inliers counted as independent measurements when weighing
     the scan against odometry along a weak direction (residuals are correlated)."""
@@ -280,6 +290,7 @@ class Localizer:
         self.registration = Registration(cfg.max_iterations, cfg.convergence, cfg.threads)
         self.thorough = Registration(15, 1e-3, cfg.threads)  # relocalization: far from the guess
         self.rejections = 0
+        self.scans_since_degenerate = cfg.degenerate_hold_scans + 1
         self.status = Status.OK
         self.recent_fitness: float | None = None  # running average over accepted scans
         self.lost_scans = 0
@@ -316,9 +327,12 @@ class Localizer:
         # Health of the registered scan, on raw points
         health = assess(self.prescan, transform(sample, pose), cfg.inlier_distance)
         # Degenerate: along the weak direction, odometry weighed against the scan's information
-        status = Status.DEGENERATE if health.degeneracy < cfg.degeneracy_threshold else Status.OK
+        degenerate = health.degeneracy < cfg.degeneracy_threshold
+        self.scans_since_degenerate = 0 if degenerate else self.scans_since_degenerate + 1
+        status = Status.DEGENERATE if self.scans_since_degenerate <= cfg.degenerate_hold_scans \
+            else Status.OK
         covariance = np.eye(3) * cfg.fix_std ** 2
-        if status is Status.DEGENERATE:
+        if degenerate:
             pose, covariance = self._blend_weak(prior, pose, health, information)
         # Gate: reject poor fits and implausible corrections
         accepted = self._fits(health.fitness) and self._plausible(prior, pose, predicted)

@@ -124,3 +124,19 @@ def test_a_sweep_taken_while_moving_is_deskewed():
     emap.update_scan(points, times, end_pose, motion, end_pose[:3, 3], stamp=0.1)
     # both readings land on x = 2 m (deskewed into the sensor frame at the sweep's end)
     assert emap.sample(np.array([[2.0, 0.0], [2.0, 0.1]])) == pytest.approx([0.26, 0.26])
+
+
+def test_points_a_wall_spills_into_a_ground_cell_do_not_raise_it():
+    # One 5 cm cell: twelve ground returns, and two of a wall face beside it that range
+    # noise put inside the cell (at 0.7 and 1.1 m: neither has two others within 8 cm).
+    emap = ElevationMap(ElevationMapConfig(range_noise_per_m=0.0))
+    base = np.array([0.0, 0.0, 0.56])
+    rng = np.random.default_rng(0)
+    ground = np.column_stack([np.full(12, 1.02), np.full(12, 1.02), rng.normal(0, 0.003, 12)])
+    spill = np.array([[1.03, 1.01, 0.7], [1.01, 1.03, 1.1]])
+    emap.update(np.vstack([ground, spill]), base, base, stamp=0.0)
+    assert emap.sample(np.array([1.02, 1.02])) == pytest.approx(0.0, abs=0.005)
+    # the top of a real box is many returns: it is the cell's height
+    top = np.column_stack([np.full(5, -1.02), np.full(5, 1.02), np.full(5, 0.3)])
+    emap.update(np.vstack([top, [[-1.02, 1.02, 0.0]]]), base, base, stamp=0.1)
+    assert emap.sample(np.array([-1.02, 1.02])) == pytest.approx(0.3)

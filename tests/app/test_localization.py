@@ -4,6 +4,7 @@ from perception_scenes import Scanner, corridor_scene, open_scene, prescan_of
 
 from app.autonomy.localization import (
     Localizer,
+    LocalizerConfig,
     PrescanMap,
     Status,
     assess,
@@ -56,7 +57,8 @@ def test_corridor_is_flagged_and_open_square_is_not(open_world, corridor_world):
             truth = pose_from_xyz_rpy(x, 0.2, 0.9, 0.0, 0.0, yaw)
             points = transform(scanner.scan(truth).points, truth)
             health = assess(prescan, points, 0.2)
-            assert (health.degeneracy < 0.1) == flagged, (x, yaw, health.degeneracy)
+            threshold = LocalizerConfig().degeneracy_threshold
+            assert (health.degeneracy < threshold) == flagged, (x, yaw, health.degeneracy)
             if flagged:  # the weak direction is the corridor's axis
                 assert abs(health.direction[0]) > 0.95
 
@@ -72,6 +74,27 @@ def test_degenerate_scan_keeps_odometry_along_the_corridor(corridor_world):
     assert abs(estimate.direction[0]) > 0.95
     assert estimate.pose[0, 3] == pytest.approx(2.3, abs=0.02)  # along: odometry
     assert estimate.pose[1, 3] == pytest.approx(0.3, abs=0.02)  # across: the scan
+
+
+def test_degenerate_status_holds_after_the_corridor_but_scans_correct(open_world):
+    prescan, scanner = open_world
+    truth = pose_from_xyz_rpy(1.0, -0.5, 0.9)
+    scan = scanner.scan(truth)
+    # a threshold above any scan: the first scan is degenerate
+    localizer = Localizer(prescan, truth, config=LocalizerConfig(degeneracy_threshold=1.0,
+                                                                 degenerate_hold_scans=2))
+    assert localizer.update(scan.points, scan.timestamps, NO_MOTION).status is Status.DEGENERATE
+    # back to the real threshold: two more scans keep the flag, the third clears it; the
+    # held scans still correct a 5 cm prior error in every direction
+    localizer.config.degeneracy_threshold = LocalizerConfig().degeneracy_threshold
+    statuses = []
+    for _ in range(3):
+        off = localizer.pose @ pose_from_xyz_rpy(0.05, -0.05, 0.0)
+        localizer.pose = off
+        estimate = localizer.update(scan.points, scan.timestamps, NO_MOTION)
+        statuses.append(estimate.status)
+        assert pose_error(truth, estimate.pose)[0] < 0.02
+    assert statuses == [Status.DEGENERATE, Status.DEGENERATE, Status.OK]
 
 
 def test_tracking_with_motion_distortion(open_world):
