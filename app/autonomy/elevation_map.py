@@ -166,20 +166,19 @@ def _supported_top(cell: np.ndarray, z: np.ndarray, num_cells: int, band: float,
     top = np.full(num_cells, -np.inf)
     if not len(z):
         return top
-    order = np.lexsort((z, cell))  # by cell, then height
-    c, h = cell[order], z[order]
-    # rank of each point among its cell's points at or above (height - band)
-    start = np.searchsorted(c, c, side="left")  # first point of each point's cell
-    key = c * 1e4 + (h - h.min())  # cells apart by more than any height span
-    lower = np.searchsorted(key, c * 1e4 + (h - h.min()) - band, side="left")
-    support = np.arange(len(h)) - np.maximum(lower, start) + 1
+    # one sort key: cell, then height (cells 1e4 m apart, more than any height span)
+    key = cell * 1e4 + (z - z.min())
+    order = np.argsort(key)
+    key, c, h = key[order], cell[order], z[order]
+    support = np.arange(len(key)) - np.searchsorted(key, key - band) + 1
     count = np.bincount(c, minlength=num_cells)
     ok = (support >= min_support) | (count[c] < min_support)
     np.maximum.at(top, c[ok], h[ok])
     # cells whose points are all unsupported (scattered): their highest point
     scattered = np.isinf(top) & (count > 0)
     if scattered.any():
-        np.maximum.at(top, c[scattered[c]], h[scattered[c]])
+        pick = scattered[c]
+        np.maximum.at(top, c[pick], h[pick])
     return top
 
 
