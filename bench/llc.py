@@ -88,8 +88,9 @@ def _max_crossed(env, policy, kind: str, seconds: float, per_level: int) -> floa
 def run_llc_bench(controller: str = "llc", quick: bool = False) -> dict:
     torch.set_num_threads(1)
     n = 45 if quick else 100
+    # evaluated at the twin's 400 Hz, whatever rate the policy was trained at
     env = LLCEnv(LLCEnvConfig(num_envs=n, terrain_seed=HELD_OUT_TERRAIN_SEED, seed=1,
-                              resample_probability=0.0))
+                              resample_probability=0.0, physics_dt=rc.PHYSICS_DT))
     policy = LLCPolicy.load(controller, n)
     grid = _grid()
     commands = np.resize(grid, (n, 3))

@@ -10,7 +10,9 @@ class RewardScales:
     """Weights of the reward terms in rewards.py, by the same names."""
 
     lin_vel_tracking: float = 1.0
-    ang_vel_tracking: float = 0.5
+    # the paper gives no scales; yaw tracking at 0.5 was not worth turning for the first
+    # teacher (0.95 rad/s error at +-1 rad/s)
+    ang_vel_tracking: float = 1.0
     base_motion: float = 0.5
     orientation: float = -1.0
     base_height: float = -2.0
@@ -29,7 +31,7 @@ class Randomization:
     coulomb_c1: tuple[float, float] = (0.0, 0.2)  # Nms/rad
     stick_c2: tuple[float, float] = (0.0, 0.6)  # Nm
     pd_gain_scale: tuple[float, float] = (0.8, 1.2)
-    latency_steps: tuple[int, int] = (0, 4)  # physics steps, inclusive
+    latency_s: tuple[float, float] = (0.0, 0.01)  # command latency, whole physics steps
     push_interval_s: float = 6.0
     push_speed: float = 0.8  # m/s, added to the base velocity
 
@@ -50,9 +52,16 @@ class ObservationNoise:
 @dataclass(frozen=True)
 class LLCEnvConfig:
     num_envs: int = 512
+    # Training physics runs at 200 Hz (4 steps per policy step), half the twin's 400 Hz: it
+    # doubles the samples per hour on this machine; `bench llc` evaluates at 400 Hz.
+    physics_dt: float = 0.005
     episode_s: float = 10.0
     resample_probability: float = 0.005  # per policy step
     standing_probability: float = 0.1
+    # Share of commands with a lateral component. Lateral motion needs stepping (the wheels
+    # cannot roll sideways) and is what the navigation policy asks least; with v_y in every
+    # command, the success score stayed near 0.15 and no terrain level ever opened.
+    lateral_probability: float = 0.3
     knee_threshold: float = 0.2  # rad, soft limit distance from straight
     # Command curriculum: commands are drawn from scale x the full ranges; the scale grows by
     # a step whenever finished episodes track well on average, and shrinks when they do not.

@@ -88,7 +88,7 @@ class LLCRunner:
     def step(self, command: np.ndarray) -> tuple[float, dict]:
         """One 50 Hz step: observe, act, 8 physics steps; returns mean positive power."""
         self.actions = self.policy.act(self.observation(command))
-        legs, wheels = layout.actions_to_targets(self.actions)
+        legs, wheels = layout.actions_to_targets(self.actions, np.asarray(command, float)[None])
         self.world.set_targets(legs[0], wheels[0])
         power = 0.0
         for _ in range(rc.SUBSTEPS_PER_LLC):

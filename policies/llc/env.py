@@ -1,8 +1,9 @@
 """LLC training environment: the robot on parameterized terrains, vectorized on
 `mujoco.batch.Batch`, implementing rsl-rl-lib's `VecEnv` contract.
 
-One policy step (50 Hz) = 8 physics steps (400 Hz) with the actuator model of `sim/` in the
-loop and a per-robot command latency. Observations: "teacher" (noiseless proprioception,
+One policy step (50 Hz) = `LLC_DT / physics_dt` physics steps (config: 200 Hz for training,
+the twin's 400 Hz for evaluation) with the actuator model of `sim/` in the loop and a
+per-robot command latency. Observations: "teacher" (noiseless proprioception,
 privileged state, heights) and "student" (noisy IMU, encoders, heights), layouts in layout.py.
 """
 
@@ -23,9 +24,10 @@ from sim.robot import robot_xml_path
 from sim.world import configure_physics, quiet_attach, standing_qpos
 
 
-def build_training_model(terrain: Terrain) -> mujoco.MjModel:
+def build_training_model(terrain: Terrain, physics_dt: float = rc.PHYSICS_DT) -> mujoco.MjModel:
     spec = mujoco.MjSpec()
     configure_physics(spec)
+    spec.option.timestep = physics_dt
     terrain.add_to_spec(spec)
     robot = mujoco.MjSpec.from_file(robot_xml_path())
     for key in list(robot.keys):
@@ -50,7 +52,8 @@ class LLCEnv(VecEnv):
         self.device = "cpu"
         self.rng = np.random.default_rng(c.seed)
         self.terrain = Terrain.generate(c.terrain_seed)
-        self.model = build_training_model(self.terrain)
+        self.model = build_training_model(self.terrain, c.physics_dt)
+        self.substeps = round(rc.LLC_DT / c.physics_dt)
         self.rl = observe.RobotLayout.from_model(self.model)
         self.index = self.rl.index
         self.batch = mujoco.batch.Batch(self.model, c.num_envs, nthread=c.num_threads,
@@ -98,10 +101,10 @@ class LLCEnv(VecEnv):
     def step(self, actions: torch.Tensor):
         c, n, idx = self.cfg, self.num_envs, self.index
         self.actions = np.clip(actions.detach().cpu().numpy().astype(float), -5.0, 5.0)
-        new_legs, new_wheels = layout.actions_to_targets(self.actions)
+        new_legs, new_wheels = layout.actions_to_targets(self.actions, self.commands)
         tau_sq = np.zeros(n)
         self.positive_power[:] = 0.0
-        for k in range(rc.SUBSTEPS_PER_LLC):
+        for k in range(self.substeps):
             # the previous targets hold until each robot's command latency has passed
             fresh = (k >= self.latency)[:, None]
             self.actuators.set_targets(np.where(fresh, new_legs, self.leg_targets),
@@ -111,8 +114,8 @@ class LLCEnv(VecEnv):
             self.ctrl[:, idx.actuator_ids] = tau
             self.qfrc_applied[:, idx.dof_adr] = self.actuators.friction_torques(qd)
             self.batch.step(nstep=1)
-            tau_sq += np.sum(tau**2, axis=1) / rc.SUBSTEPS_PER_LLC
-            self.positive_power += np.clip(tau * qd, 0, None).sum(1) / rc.SUBSTEPS_PER_LLC
+            tau_sq += np.sum(tau**2, axis=1) / self.substeps
+            self.positive_power += np.clip(tau * qd, 0, None).sum(1) / self.substeps
         self.leg_targets_2, self.leg_targets_1 = self.leg_targets_1, self.leg_targets
         self.leg_targets, self.wheel_targets = new_legs, new_wheels
         self.episode_length_buf += 1
@@ -253,7 +256,8 @@ class LLCEnv(VecEnv):
         self.actuators.kd[ids] = base.kd * gains
         self.actuators.c1[ids] = rng.uniform(*r.coulomb_c1, (k, 1))
         self.actuators.c2[ids] = rng.uniform(*r.stick_c2, (k, 1))
-        self.latency[ids] = rng.integers(r.latency_steps[0], r.latency_steps[1] + 1, k)
+        lo, hi = (round(t / c.physics_dt) for t in r.latency_s)
+        self.latency[ids] = rng.integers(lo, hi + 1, k)
         self.height_offset[ids] = rng.normal(0.0, c.noise.height_offset, k)
         self.push_timer[ids] = rng.uniform(0, r.push_interval_s, k)
         self.leg_targets[ids] = rc.DEFAULT_LEG_POSITIONS
@@ -278,6 +282,7 @@ class LLCEnv(VecEnv):
         hi = np.array([v[1] for v in layout.COMMAND_RANGES.values()])
         scale = 1.0 if self.fixed_commands is not None else self.command_scale
         cmd = self.rng.uniform(lo, hi, (k, 3)) * scale
+        cmd[self.rng.random(k) >= self.cfg.lateral_probability, 1] = 0.0
         cmd[self.rng.random(k) < self.cfg.standing_probability] = 0.0
         self.commands[mask] = cmd if self.fixed_commands is None else self.fixed_commands[mask]
 

@@ -13,7 +13,20 @@ from sim.robot import constants as rc
 
 NUM_ACTIONS = 16  # 12 leg joint position targets, then 4 wheel velocity targets
 LEG_ACTION_SCALE = 0.5  # rad: target = default + scale * action
-WHEEL_ACTION_SCALE = 10.0  # rad/s per unit action (1.4 m/s)
+WHEEL_ACTION_SCALE = 5.0  # rad/s per unit action (0.7 m/s), on top of the feed-forward
+# Wheel positions across the base (m, +y left), for the feed-forward below: hip offset +
+# thigh offset + wheel offset of sim/robot/gen_robot_xml.py.
+WHEEL_Y = np.array([0.26 if leg[0] == "L" else -0.26 for leg in rc.LEGS])
+# Skid-steering prior. The wheelbase (0.6 m) is longer than the track (0.52 m), so with equal
+# friction the wheels' traction cannot out-turn their lateral friction in the default
+# posture: the robot did not turn in place at all. Pulling the wheels in under the base
+# (HFE, front forward and hind back, by YAW_TUCK at 1 rad/s and more) and doubling the
+# differential wheel speed (wheels slip) made zero action turn at about the command
+# (1.0 / -1.0 rad/s for +-1 on flat ground); the policy learns the rest.
+YAW_TUCK = 0.3  # rad of HFE
+YAW_WHEEL_GAIN = 2.0
+_HFE = np.array([rc.LEG_JOINTS.index(f"{leg}_HFE") for leg in rc.LEGS])
+_TUCK_SIGN = np.array([1.0 if leg[1] == "F" else -1.0 for leg in rc.LEGS])
 NOMINAL_BASE_HEIGHT = 0.56  # m, subtracted from the height scan
 NUM_HEIGHTS = LLC_NUM_WHEELS * LLC_POINTS_PER_WHEEL  # 208
 
@@ -50,10 +63,29 @@ STUDENT_OBS_DIM = sum(n for _, n in STUDENT_TERMS)
 TEACHER_OBS_DIM = sum(n for _, n in TEACHER_TERMS)
 
 
-def actions_to_targets(actions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(n, 16) policy actions -> (leg position targets (n, 12), wheel velocity targets (n, 4))."""
-    legs = rc.DEFAULT_LEG_POSITIONS + LEG_ACTION_SCALE * actions[:, :12]
-    wheels = WHEEL_ACTION_SCALE * actions[:, 12:]
+def wheel_feedforward(commands: np.ndarray) -> np.ndarray:
+    """(n, 3) commands -> (n, 4) wheel speeds (rad/s) that roll the base at v_x and turn it
+    at omega_z (skid-steering, see YAW_WHEEL_GAIN): a prior, so that the policy learns
+    residuals on top of driving rather than driving itself (v_y has no prior: it needs the
+    legs)."""
+    v_x, omega = commands[:, 0:1], commands[:, 2:3]
+    return (v_x - YAW_WHEEL_GAIN * omega * WHEEL_Y) / rc.WHEEL_RADIUS
+
+
+def leg_feedforward(commands: np.ndarray) -> np.ndarray:
+    """(n, 3) commands -> (n, 12) leg posture: the default, tucked for turning."""
+    legs = np.tile(rc.DEFAULT_LEG_POSITIONS, (len(commands), 1))
+    tuck = YAW_TUCK * np.minimum(np.abs(commands[:, 2:3]), 1.0)
+    legs[:, _HFE] += tuck * _TUCK_SIGN
+    return legs
+
+
+def actions_to_targets(actions: np.ndarray, commands: np.ndarray
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """(n, 16) policy actions and (n, 3) commands -> (leg position targets (n, 12), wheel
+    velocity targets (n, 4)): legs around the default posture, wheels around the prior."""
+    legs = leg_feedforward(commands) + LEG_ACTION_SCALE * actions[:, :12]
+    wheels = wheel_feedforward(commands) + WHEEL_ACTION_SCALE * actions[:, 12:]
     return legs, wheels
 
 
@@ -74,6 +106,11 @@ def layout_signature() -> dict:
             "teacher_terms": [list(t) for t in TEACHER_TERMS],
             "num_actions": NUM_ACTIONS, "leg_action_scale": LEG_ACTION_SCALE,
             "wheel_action_scale": WHEEL_ACTION_SCALE,
+            "wheel_feedforward": {"model": "skid-steer (v_x - gain omega_z y) / r",
+                                  "wheel_y": WHEEL_Y.tolist(), "radius": rc.WHEEL_RADIUS,
+                                  "gain": YAW_WHEEL_GAIN},
+            "leg_feedforward": {"model": "HFE tuck x min(|omega_z|, 1), front +, hind -",
+                                "tuck": YAW_TUCK},
             "nominal_base_height": NOMINAL_BASE_HEIGHT,
             "default_leg_positions": rc.DEFAULT_LEG_POSITIONS.tolist(),
             "command_ranges": {k: list(v) for k, v in COMMAND_RANGES.items()},

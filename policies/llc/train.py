@@ -7,6 +7,7 @@ exported to `policies/checkpoints/` with its metadata after every chunk of itera
 import glob
 import json
 import logging
+import os
 import re
 import shlex
 import sys
@@ -148,8 +149,23 @@ def save_training_state(runner, out: Path, cfg) -> None:
         indent=1, default=str) + "\n")
 
 
+def _on_all_cores(update):
+    """Wrap the algorithm's update: MuJoCo is idle then, so torch may use every core; during
+    rollouts it stays on one thread (oversubscribing the cores slowed the forward pass 25x)."""
+
+    def wrapped(*args, **kwargs):
+        torch.set_num_threads(os.cpu_count() or 1)
+        try:
+            return update(*args, **kwargs)
+        finally:
+            torch.set_num_threads(1)
+
+    return wrapped
+
+
 def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool) -> dict:
     """Chunks of `save_interval` iterations until done or out of wall-clock; export each."""
+    runner.alg.update = _on_all_cores(runner.alg.update)
     latest = _latest(run_dir) if resume else None
     if latest is None and resume and training_state_path(out).is_file():
         latest = training_state_path(out)  # a fresh clone: continue the committed run

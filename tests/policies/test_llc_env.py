@@ -47,10 +47,50 @@ def test_action_scaling_to_targets():
     actions = np.zeros((1, 16))
     actions[0, 0] = 1.0
     actions[0, 12:] = 0.5
-    legs, wheels = layout.actions_to_targets(actions)
+    legs, wheels = layout.actions_to_targets(actions, np.zeros((1, 3)))
     assert legs[0, 0] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[0] + layout.LEG_ACTION_SCALE)
     assert legs[0, 1:] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[1:])
     assert wheels[0] == pytest.approx([0.5 * layout.WHEEL_ACTION_SCALE] * 4)
+
+
+def test_feedforward_rolls_and_turns_at_the_command():
+    # 1.4 m/s forward on 0.14 m wheels: 10 rad/s each, default posture. Turning left at
+    # 1 rad/s: the wheels 0.26 m left of the centre roll at -2 x 0.26 m/s (-3.714 rad/s),
+    # the right ones at +0.52 m/s; the HFE joints tuck by 0.3 rad (front +, hind -), and by
+    # 0.15 rad at 0.5 rad/s.
+    legs, wheels = layout.actions_to_targets(np.zeros((3, 16)), np.array(
+        [[1.4, 0.5, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -0.5]]))
+    assert wheels[0] == pytest.approx([10.0] * 4)
+    assert legs[0] == pytest.approx(rc.DEFAULT_LEG_POSITIONS)
+    left = np.array([leg[0] == "L" for leg in rc.LEGS])
+    assert wheels[1][left] == pytest.approx([-0.52 / 0.14] * 2)
+    assert wheels[1][~left] == pytest.approx([0.52 / 0.14] * 2)
+    hfe = [rc.LEG_JOINTS.index(f"{leg}_HFE") for leg in rc.LEGS]
+    tuck = np.array([0.3 if leg[1] == "F" else -0.3 for leg in rc.LEGS])
+    assert legs[1][hfe] - rc.DEFAULT_LEG_POSITIONS[hfe] == pytest.approx(tuck)
+    assert legs[2][hfe] - rc.DEFAULT_LEG_POSITIONS[hfe] == pytest.approx(tuck / 2)
+
+
+def test_zero_actions_drive_forward_on_the_prior(env):
+    # The feed-forward alone, with the default posture, rolls the robot at about the command
+    env.evaluate(np.zeros(8, int), np.zeros(8, int), np.tile([1.0, 0.0, 0.0], (8, 1)))
+    for _ in range(100):
+        env.step(torch.zeros(8, layout.NUM_ACTIONS))
+    v = env._state()["v"][:, 0]
+    assert v == pytest.approx(np.ones(8), abs=0.2)
+
+
+def test_zero_actions_turn_both_ways_on_the_prior(env):
+    commands = np.tile([0.0, 0.0, 1.0], (8, 1))
+    commands[4:, 2] = -1.0
+    env.evaluate(np.zeros(8, int), np.zeros(8, int), commands)
+    omega = []
+    for k in range(100):
+        env.step(torch.zeros(8, layout.NUM_ACTIONS))
+        if k >= 50:
+            omega.append(env._state()["omega"][:, 2])
+    rate = np.mean(omega, axis=0)
+    assert np.all(rate[:4] > 0.5) and np.all(rate[4:] < -0.5)
 
 
 def test_terrain_heights_match_the_simulated_geometry(env):
