@@ -31,29 +31,35 @@ def _grid() -> np.ndarray:
 
 
 def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, commands) -> dict:
-    """Run every robot once on its tile; logs are cut at each robot's first fall."""
+    """Run every robot once on its tile; logs are cut at each robot's first fall.
+
+    Only terminations are falls: the episode limit is lifted for the rollout, and a robot
+    that leaves the terrain (a time-out) stops being followed without counting as a fall."""
+    n, steps = env.num_envs, int(seconds / rc.LLC_DT)
+    env.max_episode_length = max(env.max_episode_length, steps + 1)
     env.evaluate(types, levels, commands)
     policy.reset()
-    n, steps = env.num_envs, int(seconds / rc.LLC_DT)
     a = env.index.base_qpos_adr
     start = env.qpos[:, a:a + 2].copy()
     v, omega, power, contact = (np.zeros((steps, n, 3)), np.zeros((steps, n, 3)),
                                 np.zeros((steps, n)), np.zeros((steps, n, 4)))
     fell_at = np.full(n, steps)
+    left = np.zeros(n, dtype=bool)  # left the terrain: followed no further
     travelled = np.zeros(n)
     obs = env.get_observations()
     for k in range(steps):
         actions = policy.act(obs[policy.group].numpy())
-        obs, _, done, _ = env.step(torch.as_tensor(actions, dtype=torch.float32))
+        obs, _, done, extras = env.step(torch.as_tensor(actions, dtype=torch.float32))
         s = env._state()
         v[k], omega[k], power[k] = s["v"], s["omega"], env.positive_power
         contact[k] = s["wheel_contact"]
-        alive = fell_at == steps
+        alive = (fell_at == steps) & ~left
+        left |= alive & extras["time_outs"].numpy()
         if k < steps - 1:
-            newly = alive & done.numpy()
+            newly = alive & done.numpy() & ~left
             fell_at[newly] = k
-            travelled[alive & ~newly] = np.linalg.norm(
-                env.qpos[alive & ~newly, a:a + 2] - start[alive & ~newly], axis=1)
+            on = alive & ~newly & ~left
+            travelled[on] = np.linalg.norm(env.qpos[on, a:a + 2] - start[on], axis=1)
     return {"v": v, "omega": omega, "power": power, "contact": contact, "fell_at": fell_at,
             "travelled": travelled, "steps": steps}
 
