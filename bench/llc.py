@@ -106,8 +106,13 @@ def run_llc_bench(controller: str = "llc", quick: bool = False) -> dict:
     lin, yaw = _tracking(log, commands)
     in_grid = np.arange(n) < len(grid)
     pos, neg = in_grid & (commands[:, 2] > 0), in_grid & (commands[:, 2] < 0)
+    straight = in_grid & (commands[:, 1] == 0) & (commands[:, 2] == 0)
+    lateral = in_grid & (commands[:, 1] != 0)
     result = {"controller": controller, "quick": quick,
               "flat_tracking_error_mps": round(float(lin[in_grid].mean()), 3),
+              # the grid's parts: v_x alone, and the two thirds of it with v_y = +-0.6
+              "flat_tracking_error_straight_mps": round(float(lin[straight].mean()), 3),
+              "flat_tracking_error_lateral_mps": round(float(lin[lateral].mean()), 3),
               "yaw_tracking_error_radps": round(float(yaw[pos | neg].mean()), 3),
               "yaw_tracking_error_pos_radps": round(float(yaw[pos].mean()), 3),
               "yaw_tracking_error_neg_radps": round(float(yaw[neg].mean()), 3),

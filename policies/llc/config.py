@@ -10,8 +10,9 @@ class RewardScales:
     """Weights of the reward terms in rewards.py, by the same names."""
 
     lin_vel_tracking: float = 1.0
-    # the paper gives no scales; yaw tracking at 0.5 was not worth turning for the first
-    # teacher (0.95 rad/s error at +-1 rad/s)
+    # the paper gives no scales; at 0.5 the first teacher did not turn (0.95 rad/s error at
+    # +-1 rad/s); 2.0 (tried for 70 iterations in the third sitting) made it try harder and
+    # fall more (12 instead of 5 falls on the 25 grid commands) without turning better
     ang_vel_tracking: float = 1.0
     base_motion: float = 0.5
     orientation: float = -1.0

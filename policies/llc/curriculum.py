@@ -61,4 +61,12 @@ class TerrainCurriculum:
                 (1 - self.cfg.ema) * old + self.cfg.ema * score)
 
     def state(self) -> dict:
+        """The success table, -1 for unseen tiles (JSON has no NaN)."""
         return {"success": np.nan_to_num(self.success, nan=-1.0).round(3).tolist()}
+
+    def load_state(self, state: dict) -> None:
+        success = np.asarray(state["success"], float)
+        if success.shape != self.success.shape:
+            raise ValueError(f"curriculum state of shape {success.shape}, terrain has "
+                             f"{self.success.shape} (types x levels)")
+        self.success = np.where(success < 0, np.nan, success)

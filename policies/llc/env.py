@@ -223,6 +223,16 @@ class LLCEnv(VecEnv):
         return TensorDict({"teacher": torch.from_numpy(teacher),
                            "student": torch.from_numpy(student)}, batch_size=[n])
 
+    def curriculum_state(self) -> dict:
+        """Terrain and command curricula, kept with the training state so that a later
+        sitting goes on where this one stopped instead of back at flat ground and half-range
+        commands."""
+        return {"terrain": self.curriculum.state(), "command_scale": self.command_scale}
+
+    def load_curriculum_state(self, state: dict) -> None:
+        self.curriculum.load_state(state["terrain"])
+        self.command_scale = float(state["command_scale"])
+
     def evaluate(self, types: np.ndarray, levels: np.ndarray, commands: np.ndarray | None) -> None:
         """Reset every robot onto the given tiles, with fixed commands (None: random ones)."""
         self.fixed_tiles = (np.asarray(types), np.asarray(levels))

@@ -13,12 +13,15 @@ BASE_HEIGHT_TOLERANCE = 0.05  # m
 
 def lin_vel_tracking(v_xy: np.ndarray, v_des: np.ndarray) -> np.ndarray:
     # Follow the horizontal velocity command; stand still (twice the reward) when it is zero.
-    # The paper's progress bonus v_des . v is capped at |v_des|^2 (reached at v = v_des): left
-    # unbounded it pays for overshooting, which the first teacher learned to do (1.66 m/s for
-    # a 1.5 m/s command).
+    # The paper's progress bonus v_des . v is made a tent that peaks at |v_des|^2 where
+    # v_des . v = |v_des|^2 and falls as fast on either side. Unbounded, it paid for
+    # overshooting (the first teacher drove 1.66 m/s for 1.5); capped at |v_des|^2, a base
+    # velocity that vibrates about its mean earned less than the cap unless the mean lay
+    # above the command (the second teacher drove 1.15 m/s for 1.0, 2.94 for 2.5).
     standing = np.linalg.norm(v_des, axis=1) < 0.05
     still = 2.0 * np.exp(-2.0 * np.sum(v_xy**2, axis=1))
-    progress = np.minimum(np.sum(v_des * v_xy, axis=1), np.sum(v_des**2, axis=1))
+    target = np.sum(v_des**2, axis=1)
+    progress = target - np.abs(np.sum(v_des * v_xy, axis=1) - target)
     moving = np.exp(-2.0 * np.sum((v_xy - v_des) ** 2, axis=1)) + progress
     return np.where(standing, still, moving)
 

@@ -132,19 +132,33 @@ def _command_line() -> str:
     return " ".join(shlex.quote(a) for a in [Path(sys.argv[0]).name, *sys.argv[1:]])
 
 
+def _earlier_sittings(out: Path) -> list[dict]:
+    """The commands that trained the checkpoint being resumed, from its metadata, so that the
+    exported metadata lists every sitting and not only the last one."""
+    meta = out.with_suffix(".json")
+    if not meta.is_file():
+        return []
+    return json.loads(meta.read_text()).get("sittings", [])
+
+
 def training_state_path(out: Path) -> Path:
     """Where the full training state (policy, critic, optimizer) is kept beside a checkpoint,
     so that a later sitting on a fresh clone resumes where this one stopped."""
     return out.with_name(out.stem + "_training_state.pt")
 
 
+def curriculum_path(run_dir: Path) -> Path:
+    return run_dir / "curriculum.json"
+
+
 def save_training_state(runner, out: Path, cfg) -> None:
-    """The full runner state (rsl-rl format) and a metadata file saying what it is."""
+    """The full runner state (rsl-rl format, with the env's curricula as its infos) and a
+    metadata file saying what it is."""
     path = training_state_path(out)
-    runner.save(str(path))
+    runner.save(str(path), infos={"curriculum": runner.env.curriculum_state()})
     path.with_suffix(".json").write_text(json.dumps({
         "kind": "rsl-rl training state", "policy_checkpoint": out.name,
-        "iteration": runner.current_learning_iteration, "config": asdict(cfg),
+        "iterations_done": runner.current_learning_iteration + 1, "config": asdict(cfg),
         "resume": "citynav train ... resumes from this file when its run folder is absent"},
         indent=1, default=str) + "\n")
 
@@ -171,22 +185,39 @@ def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool) -> dict:
         latest = training_state_path(out)  # a fresh clone: continue the committed run
     if latest is not None:
         log.info("resuming from %s", latest)
-        runner.load(str(latest))
+        infos = runner.load(str(latest)) or {}
+        # rsl-rl's own model_N.pt in the run folder carry no infos: the curricula of the run
+        # folder are in curriculum.json, written with every export
+        curriculum = infos.get("curriculum")
+        if curriculum is None and curriculum_path(run_dir).is_file():
+            curriculum = json.loads(curriculum_path(run_dir).read_text())
+        if curriculum is not None:
+            runner.env.load_curriculum_state(curriculum)
         runner.current_learning_iteration += 1
         if hasattr(runner.alg, "schedule"):  # PPO: keep the adapted learning rate, which
             # would otherwise restart at the configured one and upset the resumed policy
             runner.alg.learning_rate = runner.alg.optimizer.param_groups[0]["lr"]
     start = time.time()
     env_steps_per_it = cfg.num_steps_per_env * cfg.env.num_envs
+    sittings = _earlier_sittings(out) if latest is not None else []
+    this_sitting = {"command": _command_line(),
+                    "start_iteration": runner.current_learning_iteration}
     while runner.current_learning_iteration < cfg.iterations:
         chunk = min(cfg.save_interval, cfg.iterations - runner.current_learning_iteration)
         runner.learn(chunk)
+        # rsl-rl's convention: the state's iteration is the last one done, and a resumed run
+        # starts at the next (the training state used to say the count and skip one)
+        save_training_state(runner, out, cfg)
         runner.current_learning_iteration += 1
         elapsed = time.time() - start
+        this_sitting["wall_clock_s"] = round(elapsed)
         export(runner, {"iterations": runner.current_learning_iteration,
                         "env_steps": runner.current_learning_iteration * env_steps_per_it,
-                        "wall_clock_s_this_sitting": round(elapsed)})
-        save_training_state(runner, out, cfg)
+                        "wall_clock_s_this_sitting": round(elapsed),
+                        "wall_clock_s": sum(x["wall_clock_s"] for x in sittings)
+                        + round(elapsed),
+                        "sittings": [*sittings, this_sitting]})
+        curriculum_path(run_dir).write_text(json.dumps(runner.env.curriculum_state()) + "\n")
         log.info("iteration %d, %.0f s", runner.current_learning_iteration, elapsed)
         if elapsed > cfg.max_wall_s:
             log.info("wall-clock budget reached")
@@ -206,7 +237,7 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
     def export(r, progress):
         save_checkpoint(out, r.alg.get_policy().state_dict(), arch, layout.layout_signature(),
                         {"kind": "llc_teacher", "command": _command_line(),
-                         "config": asdict(cfg), "curriculum": env.curriculum.state(),
+                         "config": asdict(cfg), "curriculum": env.curriculum_state(),
                          **progress})
 
     return _train(runner, cfg, run_dir, out, export, resume)

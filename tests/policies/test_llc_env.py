@@ -128,3 +128,15 @@ def test_minimal_criterion_filter_keeps_the_learnable_band():
     assert w[0, 2] == 0.0  # not open yet
     cur.update(np.array([0]), np.array([1]), np.array([0.1]))
     assert cur.weights()[0, 1] == 0.0  # too hard: filtered out
+
+
+def test_curriculum_state_round_trip_keeps_unseen_tiles_unseen():
+    cur = TerrainCurriculum(2, 3, CurriculumConfig(exploration=0.0))
+    cur.update(np.array([0]), np.array([0]), np.array([0.7]))
+    again = TerrainCurriculum(2, 3)
+    again.load_state(cur.state())
+    assert again.success[0, 0] == pytest.approx(0.7)
+    assert np.isnan(again.success[1, 0]) and np.isnan(again.success[0, 2])
+    assert (again.weights() == cur.weights()).all()
+    with pytest.raises(ValueError, match=r"shape \(2, 3\), terrain has \(3, 3\)"):
+        TerrainCurriculum(3, 3).load_state(cur.state())

@@ -14,12 +14,12 @@ def test_lin_vel_tracking_moving_and_standing():
     assert out == pytest.approx([np.exp(-0.5) + 1.5, 2 * np.exp(-2 * 0.0004)])
 
 
-def test_lin_vel_tracking_does_not_pay_for_overshooting():
-    # 2 m/s for a 1.5 m/s command: the progress bonus stops at |v_des|^2 = 2.25, and the
-    # exp term falls, so overshooting earns less than tracking exactly (1 + 2.25)
-    cmd = np.array([[1.5, 0.0], [1.5, 0.0]])
-    out = rewards.lin_vel_tracking(np.array([[2.0, 0.0], [1.5, 0.0]]), cmd)
-    assert out == pytest.approx([np.exp(-0.5) + 2.25, 1.0 + 2.25])
+def test_lin_vel_tracking_costs_overshooting_as_much_as_undershooting():
+    # 2 and 1 m/s for a 1.5 m/s command: progress is 2.25 - |1.5 v - 2.25| = 1.5 either way,
+    # and the exp term is exp(-2 * 0.5^2) either way; tracking exactly earns 1 + 2.25
+    cmd = np.array([[1.5, 0.0], [1.5, 0.0], [1.5, 0.0]])
+    out = rewards.lin_vel_tracking(np.array([[2.0, 0.0], [1.0, 0.0], [1.5, 0.0]]), cmd)
+    assert out == pytest.approx([np.exp(-0.5) + 1.5, np.exp(-0.5) + 1.5, 1.0 + 2.25])
 
 
 def test_ang_vel_tracking_and_base_motion():

@@ -54,10 +54,22 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     # on a fresh clone without it, from the training state kept beside the checkpoint
     assert training_state_path(teacher_out).is_file()
     assert training_state_path(teacher_out).with_suffix(".json").is_file()
+    # the curricula go on too: a command scale the first sitting cannot reach (it starts at
+    # 0.5 and moves by 0.01 at most per env step, 2 x 4 of them) comes back from the run
+    # folder's curriculum.json
+    state = torch.load(training_state_path(teacher_out), weights_only=False)["infos"]
+    saved = json.loads((tmp_path / "teacher_run" / "curriculum.json").read_text())
+    assert saved == state["curriculum"] and 0.5 <= saved["command_scale"] <= 0.58
+    saved["command_scale"] = 0.8
+    (tmp_path / "teacher_run" / "curriculum.json").write_text(json.dumps(saved))
     more = replace(teacher_cfg, iterations=3)
     assert train_teacher(more, tmp_path / "teacher_run", teacher_out)["iterations"] == 3
+    resumed = json.loads((tmp_path / "teacher_run" / "curriculum.json").read_text())
+    assert resumed["command_scale"] == pytest.approx(0.8, abs=0.04)  # 4 env steps on
     more = replace(teacher_cfg, iterations=4)
     assert train_teacher(more, tmp_path / "fresh_clone_run", teacher_out)["iterations"] == 4
+    sittings = json.loads(teacher_out.with_suffix(".json").read_text())["sittings"]
+    assert [x["start_iteration"] for x in sittings] == [0, 2, 3]
 
     student_cfg = with_overrides(replace(StudentTrainConfig(), iterations=2, save_interval=1,
                                          num_steps_per_env=4, gradient_length=4,
