@@ -12,7 +12,8 @@ class RewardScales:
     lin_vel_tracking: float = 1.0
     # the paper gives no scales; at 0.5 the first teacher did not turn (0.95 rad/s error at
     # +-1 rad/s); 2.0 (tried for 70 iterations in the third sitting) made it try harder and
-    # fall more (12 instead of 5 falls on the 25 grid commands) without turning better
+    # fall more without turning better (11 instead of 5 falls on the 25 grid commands that
+    # lack v_y or omega_z, at 200 Hz)
     ang_vel_tracking: float = 1.0
     base_motion: float = 0.5
     orientation: float = -1.0
