@@ -1,10 +1,11 @@
 """`citynav bench llc`: the LLC's figures on held-out terrain seeds (student by default).
 
 Runs the policy in the training environment (noisy student observations, domain
-randomization, no pushes) on a terrain generated with a seed never used in training:
+randomization) on a terrain generated with a seed never used in training:
 - flat tracking over a command grid (v_x -1..2.5, v_y -0.6..0.6, omega_z -1..1), 10 s each;
 - yaw tracking in both directions; COT and wheel contact at 1.5 m/s on flat ground;
-- fall rate: 20 s episodes with random commands on tiles of every type, levels 0-4;
+- fall rate: 20 s episodes with one random command each, drawn from the full training
+  distribution, on tiles of every type, levels 0-4, with the training pushes;
 - max step up / down and max slope at 1 m/s: the highest tile level crossed by >= half of
   the robots (start 1.5 m from the edge; success = 2.5 m travelled without a fall);
 - student-teacher gap (flat tracking, student minus teacher) and inference time.
@@ -130,6 +131,9 @@ def run_llc_bench(controller: str = "llc", quick: bool = False) -> dict:
     rng = np.random.default_rng(0)
     mixed_types = np.resize(rng.integers(0, len(TYPES), episodes), n)
     mixed_levels = np.resize(rng.integers(0, 5, episodes), n)
+    # commands from the full training distribution (the env starts its command curriculum
+    # at half the ranges; until the fourth sitting the bench sampled those)
+    env.command_scale = 1.0
     mixed = rollout(env, policy, 10.0 if quick else 20.0, mixed_types, mixed_levels, None)
     fell = mixed["fell_at"][:episodes] < mixed["steps"]
     result["fall_rate"] = round(float(fell.mean()), 3)

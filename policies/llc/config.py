@@ -64,6 +64,12 @@ class LLCEnvConfig:
     # cannot roll sideways) and is what the navigation policy asks least; with v_y in every
     # command, the success score stayed near 0.15 and no terrain level ever opened.
     lateral_probability: float = 0.3
+    # Sampled turn rates are capped at this over |v_x| (m/s^2 of centripetal acceleration).
+    # Uniform samples reach 3.75 m/s^2 (2.5 m/s at 1.5 rad/s); the robot tips over sideways
+    # at about g * 0.26 m track half-width / 0.6 m CoM height = 4.2 m/s^2, and low friction
+    # (0.4 g) slides earlier, so such commands only taught that turning at speed falls.
+    # 2.5 keeps the bench grid's corners (2.5 m/s at 1 rad/s).
+    max_turn_acceleration: float = 2.5
     knee_threshold: float = 0.2  # rad, soft limit distance from straight
     # Command curriculum: commands are drawn from scale x the full ranges; the scale grows by
     # a step whenever finished episodes track well on average, and shrinks when they do not.

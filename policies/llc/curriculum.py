@@ -14,8 +14,12 @@ import numpy as np
 
 @dataclass(frozen=True)
 class CurriculumConfig:
-    t_low: float = 0.5
-    t_high: float = 0.9
+    # The paper gives no values. nu counts every command, and lateral and sharp-turn commands
+    # fail the 20 % criterion even on flat ground: level 0 of every type scored 0.3-0.56, so
+    # with Lee et al.'s t_l = 0.5 almost no level ever opened (third sitting). The band sits
+    # where flat ground is scored instead.
+    t_low: float = 0.25
+    t_high: float = 0.8
     ema: float = 0.2  # weight of a new episode in a tile's success estimate
     mastered_weight: float = 0.1
     exploration: float = 0.05  # probability of a uniformly drawn open tile

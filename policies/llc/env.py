@@ -37,6 +37,20 @@ def build_training_model(terrain: Terrain, physics_dt: float = rc.PHYSICS_DT) ->
         return spec.compile()
 
 
+def sample_commands(rng: np.random.Generator, k: int, scale: float, cfg: LLCEnvConfig
+                    ) -> np.ndarray:
+    """(k, 3) commands: uniform in scale x the ranges, v_y only in a share of them, some
+    standing still, turn rates capped by the centripetal acceleration |v_x omega_z|."""
+    lo = np.array([v[0] for v in layout.COMMAND_RANGES.values()])
+    hi = np.array([v[1] for v in layout.COMMAND_RANGES.values()])
+    cmd = rng.uniform(lo, hi, (k, 3)) * scale
+    cmd[rng.random(k) >= cfg.lateral_probability, 1] = 0.0
+    omega_max = cfg.max_turn_acceleration / np.maximum(np.abs(cmd[:, 0]), 1e-6)
+    cmd[:, 2] = np.clip(cmd[:, 2], -omega_max, omega_max)
+    cmd[rng.random(k) < cfg.standing_probability] = 0.0
+    return cmd
+
+
 SUCCESS_FILTER = 0.2  # weight of a new velocity sample in the filtered velocity (50 Hz)
 
 
@@ -288,12 +302,8 @@ class LLCEnv(VecEnv):
         k = int(mask.sum())
         if not k:
             return
-        lo = np.array([v[0] for v in layout.COMMAND_RANGES.values()])
-        hi = np.array([v[1] for v in layout.COMMAND_RANGES.values()])
         scale = 1.0 if self.fixed_commands is not None else self.command_scale
-        cmd = self.rng.uniform(lo, hi, (k, 3)) * scale
-        cmd[self.rng.random(k) >= self.cfg.lateral_probability, 1] = 0.0
-        cmd[self.rng.random(k) < self.cfg.standing_probability] = 0.0
+        cmd = sample_commands(self.rng, k, scale, self.cfg)
         self.commands[mask] = cmd if self.fixed_commands is None else self.fixed_commands[mask]
 
     def _adapt_command_scale(self, scores: np.ndarray) -> None:

@@ -134,10 +134,13 @@ class Terrain:
 
     def add_to_spec(self, spec: mujoco.MjSpec) -> None:
         """Ground plane, one heightfield per hfield column, boxes for steps and stairs."""
+        # priority 1, as in the twin (sim/sites/builder.py): the terrain's friction is the
+        # contact's. Without it MuJoCo takes the max of both geoms, so the wheels' 0.9 overrode
+        # the friction randomization below it (training saw 0.9-1.1, never 0.4-0.9).
         friction = [0.8, 0.02, 0.002]
         size = self.heights.shape[0] * RESOLUTION
         spec.worldbody.add_geom(name="terrain_ground", type=mujoco.mjtGeom.mjGEOM_PLANE,
-                                size=[size, size, 1.0], friction=friction,
+                                size=[size, size, 1.0], friction=friction, priority=1,
                                 pos=[self.origin[0] + size / 2, self.origin[1] + size / 2, 0])
         n, border = round(TILE / RESOLUTION), round(BORDER / RESOLUTION)
         for ti, kind in enumerate(TYPES):
@@ -152,14 +155,14 @@ class Terrain:
                                 userdata=(column.T / top).ravel().tolist())
                 spec.worldbody.add_geom(name=f"terrain_{kind}",
                                         type=mujoco.mjtGeom.mjGEOM_HFIELD,
-                                        hfieldname=f"terrain_{kind}", friction=friction,
+                                        hfieldname=f"terrain_{kind}", friction=friction, priority=1,
                                         pos=[x_center, LEVELS * TILE / 2, 0.0])
                 continue
             for level in range(LEVELS):
                 y_center = (level + 0.5) * TILE
                 for x0, x1, y0, y1, top in _tile_boxes(kind, level):
                     spec.worldbody.add_geom(
-                        type=mujoco.mjtGeom.mjGEOM_BOX, friction=friction,
+                        type=mujoco.mjtGeom.mjGEOM_BOX, friction=friction, priority=1,
                         size=[(x1 - x0) / 2, (y1 - y0) / 2, (top + 0.1) / 2],
                         pos=[x_center + (x0 + x1) / 2, y_center + (y0 + y1) / 2,
                              (top - 0.1) / 2])

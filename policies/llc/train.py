@@ -257,6 +257,11 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
     fresh = _latest(run_dir) is None and not training_state_path(out).is_file()
     if fresh or not resume:
         runner.alg.load({"actor_state_dict": teacher["state_dict"]}, None, strict=True)
+        # distil on what the teacher was trained on at the end: its open terrain levels and
+        # command ranges, not flat ground and half-range commands
+        curriculum = _teacher_curriculum(Path(cfg.teacher_checkpoint))
+        if curriculum is not None:
+            env.load_curriculum_state(curriculum)
     arch = student_architecture(cfg)
 
     def export(r, progress):
@@ -265,6 +270,11 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
                          "config": asdict(cfg), "teacher": cfg.teacher_checkpoint, **progress})
 
     return _train(runner, cfg, run_dir, out, export, resume)
+
+
+def _teacher_curriculum(teacher_checkpoint: Path) -> dict | None:
+    meta = teacher_checkpoint.with_suffix(".json")
+    return json.loads(meta.read_text()).get("curriculum") if meta.is_file() else None
 
 
 def with_overrides(cfg, **env_overrides):

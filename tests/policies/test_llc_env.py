@@ -8,7 +8,7 @@ import torch
 from policies.llc import layout
 from policies.llc.config import LLCEnvConfig
 from policies.llc.curriculum import CurriculumConfig, TerrainCurriculum
-from policies.llc.env import LLCEnv
+from policies.llc.env import LLCEnv, build_training_model, sample_commands
 from policies.llc.terrain import LEVELS, TILE, TYPES, Terrain, level_parameter
 from sim.robot import constants as rc
 
@@ -91,6 +91,32 @@ def test_zero_actions_turn_both_ways_on_the_prior(env):
             omega.append(env._state()["omega"][:, 2])
     rate = np.mean(omega, axis=0)
     assert np.all(rate[:4] > 0.5) and np.all(rate[4:] < -0.5)
+
+
+def test_sampled_turn_rates_are_capped_by_the_centripetal_acceleration():
+    cfg = LLCEnvConfig()
+    cmd = sample_commands(np.random.default_rng(0), 20000, 1.0, cfg)
+    assert np.all(np.abs(cmd[:, 0] * cmd[:, 2]) <= cfg.max_turn_acceleration + 1e-9)
+    slow = np.abs(cmd[:, 0]) < 1.0  # below 2.5 / 1.5 m/s the full range stays reachable
+    assert np.abs(cmd[slow, 2]).max() > 1.4
+    fast = np.abs(cmd[:, 0]) > 2.4  # 2.5 m^2/s^2 / 2.5 m/s = 1 rad/s at the top speed
+    assert 0.95 < np.abs(cmd[fast, 2]).max() <= 2.5 / 2.4
+    assert 0.09 < np.mean(~cmd.any(1)) < 0.11  # 10 % standing still
+
+
+def test_contacts_take_the_terrain_friction_not_the_wheels():
+    # MuJoCo's default takes the larger of the two geoms' friction: the wheels' 0.9 used to
+    # override every randomized ground friction below it
+    model = build_training_model(Terrain.generate(0), 0.005)
+    data = mujoco.MjData(model)
+    ground = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "terrain_ground")
+    model.geom_friction[ground, 0] = 0.4
+    data.qpos[2] -= 0.02  # wheels pressed into the flat start tile's plane
+    mujoco.mj_forward(model, data)
+    wheels = {mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, g) for g in rc.WHEEL_GEOMS}
+    frictions = [c.friction[0] for c in data.contact[:data.ncon]
+                 if ground in c.geom and wheels & set(c.geom)]
+    assert len(frictions) >= 4 and np.allclose(frictions, 0.4)
 
 
 def test_terrain_heights_match_the_simulated_geometry(env):

@@ -76,7 +76,13 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
                                          teacher_checkpoint=str(teacher_out)),
                                  num_envs=8, num_threads=1)
     student_out = tmp_path / "llc_student.pt"
+    # a fresh student starts from the teacher's curricula, kept in the teacher's metadata
+    meta = json.loads(teacher_out.with_suffix(".json").read_text())
+    meta["curriculum"]["command_scale"] = 0.9
+    teacher_out.with_suffix(".json").write_text(json.dumps(meta))
     train_student(student_cfg, tmp_path / "student_run", student_out)
+    distilled_on = json.loads((tmp_path / "student_run" / "curriculum.json").read_text())
+    assert distilled_on["command_scale"] == pytest.approx(0.9, abs=0.08)  # 2 x 4 env steps on
     policy = LLCPolicy(student_out)
     assert policy.is_recurrent and policy.group == "student"
     actions = policy.act(np.zeros((1, layout.STUDENT_OBS_DIM)))
