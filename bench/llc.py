@@ -6,8 +6,8 @@ randomization) on a terrain generated with a seed never used in training:
 - yaw tracking in both directions; COT and wheel contact at 1.5 m/s on flat ground;
 - fall rate: 20 s episodes with one random command each, drawn from the full training
   distribution, on tiles of every type, levels 0-4, with the training pushes;
-- max step up / down and max slope at 1 m/s: the highest tile level crossed by >= half of
-  the robots (start 1.5 m from the edge; success = 2.5 m travelled without a fall);
+- max step up / down and max slope down (and up) at 1 m/s: the highest tile level crossed
+  by >= half of the robots (start 1.5 m from the edge; success = 2.5 m travelled without a fall);
 - student-teacher gap (flat tracking, student minus teacher) and inference time.
 """
 
@@ -142,7 +142,9 @@ def run_llc_bench(controller: str = "llc", quick: bool = False) -> dict:
     per_level = max(1, n // LEVELS)
     result["max_step_up_m"] = round(_max_crossed(env, policy, "step_up", 6.0, per_level), 3)
     result["max_step_down_m"] = round(_max_crossed(env, policy, "step_down", 6.0, per_level), 3)
+    # the issue's max_slope_deg is the descent (as since the first sitting); the climb beside it
     result["max_slope_deg"] = round(_max_crossed(env, policy, "slope_down", 8.0, per_level), 1)
+    result["max_slope_up_deg"] = round(_max_crossed(env, policy, "slope_up", 8.0, per_level), 1)
     result["max_stair_riser_m"] = round(_max_crossed(env, policy, "stairs_up", 8.0, per_level),
                                         3)
 

@@ -11,10 +11,12 @@ class RewardScales:
 
     lin_vel_tracking: float = 1.0
     # the paper gives no scales; at 0.5 the first teacher did not turn (0.95 rad/s error at
-    # +-1 rad/s); 2.0 (tried for 70 iterations in the third sitting) made it try harder and
-    # fall more without turning better (11 instead of 5 falls on the 25 grid commands that
-    # lack v_y or omega_z, at 200 Hz)
-    ang_vel_tracking: float = 1.0
+    # +-1 rad/s); 2.0 (tried for 70 iterations in the third sitting, on a turning prior that
+    # fell within 2 s) made it try harder and fall more without turning better. At 1.0 the
+    # fifth sitting's teacher, on the scrub-compensating prior, turned at 0.3 rad/s for +-1
+    # after 260 iterations where zero action turns at ~0.5: the hip torques of the scrub
+    # (1e-5 x ~60^2 Nm^2 per HAA) cost about what the better turn earned. 2.0 from there on.
+    ang_vel_tracking: float = 2.0
     base_motion: float = 0.5
     orientation: float = -1.0
     base_height: float = -2.0

@@ -17,16 +17,22 @@ WHEEL_ACTION_SCALE = 5.0  # rad/s per unit action (0.7 m/s), on top of the feed-
 # Wheel positions across the base (m, +y left), for the feed-forward below: hip offset +
 # thigh offset + wheel offset of sim/robot/gen_robot_xml.py.
 WHEEL_Y = np.array([0.26 if leg[0] == "L" else -0.26 for leg in rc.LEGS])
-# Skid-steering prior. The wheelbase (0.6 m) is longer than the track (0.52 m), so with equal
-# friction the wheels' traction cannot out-turn their lateral friction in the default
-# posture: the robot did not turn in place at all. Pulling the wheels in under the base
-# (HFE, front forward and hind back, by YAW_TUCK at 1 rad/s and more) and doubling the
-# differential wheel speed (wheels slip) made zero action turn at about the command
-# (1.0 / -1.0 rad/s for +-1 on flat ground); the policy learns the rest.
-YAW_TUCK = 0.3  # rad of HFE
-YAW_WHEEL_GAIN = 2.0
-_HFE = np.array([rc.LEG_JOINTS.index(f"{leg}_HFE") for leg in rc.LEGS])
-_TUCK_SIGN = np.array([1.0 if leg[1] == "F" else -1.0 for leg in rc.LEGS])
+# Skid-steering prior (docs/llc.md, "Skid-steer kinematics"). With every wheel sliding on
+# isotropic Coulomb friction, the yaw moments balance at Omega = g omega y^2 / (x^2 + y^2)
+# for wheels at (+-x, +-y) = (+-0.30, +-0.26) m and a differential gain g, whatever the
+# friction: g = 2.33 turns at the command.
+YAW_WHEEL_GAIN = 2.33
+# Scrub compensation. Turning slides the front wheels sideways one way and the hind ones the
+# other; the friction, mu N ~ 100 N at mu 0.7, acts 0.55 m below the HAA axes and bends
+# the hips by ~0.3 rad at kp 180 Nm/rad, so the robot sank and fell within 3 s with zero
+# action. Biasing the HAA targets against that push (for a left turn the front wheels +y,
+# the hind ones -y) kept zero action turning at about half the command for 5 s at mu 0.4
+# and 0.7, in place and at 0.5-1.5 m/s (fifth sitting). Full bias from |omega_z| >= 0.5
+# rad/s: Coulomb friction does not grow with the slip speed.
+SCRUB_HAA_BIAS = 0.3  # rad
+SCRUB_FULL_RATE = 0.5  # rad/s
+_HAA = np.array([rc.LEG_JOINTS.index(f"{leg}_HAA") for leg in rc.LEGS])
+_FRONT_SIGN = np.array([1.0 if leg[1] == "F" else -1.0 for leg in rc.LEGS])
 NOMINAL_BASE_HEIGHT = 0.56  # m, subtracted from the height scan
 NUM_HEIGHTS = LLC_NUM_WHEELS * LLC_POINTS_PER_WHEEL  # 208
 
@@ -73,10 +79,11 @@ def wheel_feedforward(commands: np.ndarray) -> np.ndarray:
 
 
 def leg_feedforward(commands: np.ndarray) -> np.ndarray:
-    """(n, 3) commands -> (n, 12) leg posture: the default, tucked for turning."""
+    """(n, 3) commands -> (n, 12) leg posture: the default, hips biased against the wheels'
+    sideways scrub while turning (see SCRUB_HAA_BIAS)."""
     legs = np.tile(rc.DEFAULT_LEG_POSITIONS, (len(commands), 1))
-    tuck = YAW_TUCK * np.minimum(np.abs(commands[:, 2:3]), 1.0)
-    legs[:, _HFE] += tuck * _TUCK_SIGN
+    turning = np.clip(commands[:, 2:3] / SCRUB_FULL_RATE, -1.0, 1.0)
+    legs[:, _HAA] += SCRUB_HAA_BIAS * turning * _FRONT_SIGN
     return legs
 
 
@@ -109,8 +116,9 @@ def layout_signature() -> dict:
             "wheel_feedforward": {"model": "skid-steer (v_x - gain omega_z y) / r",
                                   "wheel_y": WHEEL_Y.tolist(), "radius": rc.WHEEL_RADIUS,
                                   "gain": YAW_WHEEL_GAIN},
-            "leg_feedforward": {"model": "HFE tuck x min(|omega_z|, 1), front +, hind -",
-                                "tuck": YAW_TUCK},
+            "leg_feedforward": {"model": "HAA bias x clip(omega_z / full_rate, -1, 1), "
+                                         "front +, hind -",
+                                "haa_bias": SCRUB_HAA_BIAS, "full_rate": SCRUB_FULL_RATE},
             "nominal_base_height": NOMINAL_BASE_HEIGHT,
             "default_leg_positions": rc.DEFAULT_LEG_POSITIONS.tolist(),
             "command_ranges": {k: list(v) for k, v in COMMAND_RANGES.items()},

@@ -225,6 +225,22 @@ def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool) -> dict:
     return {"iterations": runner.current_learning_iteration, "run_dir": str(run_dir)}
 
 
+# Scale of a fresh teacher's output layer (CleanRL's 0.01 policy-head init): its actions
+# start within a few hundredths of zero, so PPO begins at the feed-forward prior. With
+# PyTorch's default init the first actions were random residuals on top of it, and in the
+# fifth sitting zero action out-earned the teacher (after 380 iterations) on turning
+# commands: 3.9 against 3.2 reward per step at mu 0.7, turning at 0.5 rad/s, the teacher 0.3.
+OUTPUT_LAYER_GAIN = 0.01
+
+
+def start_at_prior(actor: torch.nn.Module) -> None:
+    """Shrink the actor's output layer so that its mean actions start near zero."""
+    last = actor.mlp[-1]
+    with torch.no_grad():
+        last.weight.mul_(OUTPUT_LAYER_GAIN)
+        last.bias.zero_()
+
+
 def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = None,
                   resume: bool = True) -> dict:
     torch.set_num_threads(1)  # both cores step MuJoCo; torch on one thread avoids a 25x slowdown
@@ -232,6 +248,8 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
     env = LLCEnv(cfg.env)
     runner = OnPolicyRunner(env, teacher_runner_cfg(cfg), log_dir=str(run_dir))
     out = out or CHECKPOINT_DIR / "llc_teacher.pt"
+    if not resume or (_latest(run_dir) is None and not training_state_path(out).is_file()):
+        start_at_prior(runner.alg.get_policy())
     arch = teacher_architecture(cfg)
 
     def export(r, progress):

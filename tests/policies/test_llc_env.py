@@ -55,20 +55,23 @@ def test_action_scaling_to_targets():
 
 def test_feedforward_rolls_and_turns_at_the_command():
     # 1.4 m/s forward on 0.14 m wheels: 10 rad/s each, default posture. Turning left at
-    # 1 rad/s: the wheels 0.26 m left of the centre roll at -2 x 0.26 m/s (-3.714 rad/s),
-    # the right ones at +0.52 m/s; the HFE joints tuck by 0.3 rad (front +, hind -), and by
-    # 0.15 rad at 0.5 rad/s.
-    legs, wheels = layout.actions_to_targets(np.zeros((3, 16)), np.array(
-        [[1.4, 0.5, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -0.5]]))
+    # 1 rad/s: the wheels 0.26 m left of the centre roll at -2.33 x 0.26 m/s (-4.327 rad/s),
+    # the right ones at +0.6058 m/s; the HAA joints lean by 0.3 rad (front +, hind -) from
+    # 0.5 rad/s on, by 0.15 rad at 0.25 rad/s, and the other way when turning right.
+    legs, wheels = layout.actions_to_targets(np.zeros((4, 16)), np.array(
+        [[1.4, 0.5, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.25], [0.0, 0.0, -0.5]]))
     assert wheels[0] == pytest.approx([10.0] * 4)
     assert legs[0] == pytest.approx(rc.DEFAULT_LEG_POSITIONS)
     left = np.array([leg[0] == "L" for leg in rc.LEGS])
-    assert wheels[1][left] == pytest.approx([-0.52 / 0.14] * 2)
-    assert wheels[1][~left] == pytest.approx([0.52 / 0.14] * 2)
-    hfe = [rc.LEG_JOINTS.index(f"{leg}_HFE") for leg in rc.LEGS]
-    tuck = np.array([0.3 if leg[1] == "F" else -0.3 for leg in rc.LEGS])
-    assert legs[1][hfe] - rc.DEFAULT_LEG_POSITIONS[hfe] == pytest.approx(tuck)
-    assert legs[2][hfe] - rc.DEFAULT_LEG_POSITIONS[hfe] == pytest.approx(tuck / 2)
+    assert wheels[1][left] == pytest.approx([-0.6058 / 0.14] * 2)
+    assert wheels[1][~left] == pytest.approx([0.6058 / 0.14] * 2)
+    haa = [rc.LEG_JOINTS.index(f"{leg}_HAA") for leg in rc.LEGS]
+    lean = np.array([0.3 if leg[1] == "F" else -0.3 for leg in rc.LEGS])
+    assert legs[1][haa] - rc.DEFAULT_LEG_POSITIONS[haa] == pytest.approx(lean)
+    assert legs[2][haa] - rc.DEFAULT_LEG_POSITIONS[haa] == pytest.approx(lean / 2)
+    assert legs[3][haa] - rc.DEFAULT_LEG_POSITIONS[haa] == pytest.approx(-lean)
+    other = np.setdiff1d(np.arange(12), haa)
+    assert legs[1][other] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[other])
 
 
 def test_zero_actions_drive_forward_on_the_prior(env):
@@ -81,16 +84,22 @@ def test_zero_actions_drive_forward_on_the_prior(env):
 
 
 def test_zero_actions_turn_both_ways_on_the_prior(env):
+    # At mu 0.7 the feed-forward alone turns in place the commanded way at about half the
+    # command, and the scrub bias of the hips keeps the base above 0.38 m for 3 s, payload and
+    # gains randomized (without the bias it sank below 0.33 m and fell within 2.4-3.1 s).
     commands = np.tile([0.0, 0.0, 1.0], (8, 1))
     commands[4:, 2] = -1.0
     env.evaluate(np.zeros(8, int), np.zeros(8, int), commands)
-    omega = []
-    for k in range(100):
+    env.friction[:, env.world_geoms, 0] = 0.7
+    omega, height = [], []
+    for k in range(150):
         env.step(torch.zeros(8, layout.NUM_ACTIONS))
+        height.append(env._state()["height"])
         if k >= 50:
             omega.append(env._state()["omega"][:, 2])
     rate = np.mean(omega, axis=0)
-    assert np.all(rate[:4] > 0.5) and np.all(rate[4:] < -0.5)
+    assert np.all(rate[:4] > 0.35) and np.all(rate[4:] < -0.35)
+    assert np.min(height) > 0.38
 
 
 def test_sampled_turn_rates_are_capped_by_the_centripetal_acceleration():

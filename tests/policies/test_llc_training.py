@@ -6,6 +6,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 import torch
+from rsl_rl.models import MLPModel
+from tensordict import TensorDict
 
 from policies.checkpoints import CheckpointError, load_checkpoint, save_checkpoint
 from policies.llc import layout
@@ -13,6 +15,9 @@ from policies.llc.policy import LLCPolicy
 from policies.llc.train import (
     StudentTrainConfig,
     TeacherTrainConfig,
+    model_kwargs,
+    start_at_prior,
+    teacher_architecture,
     train_student,
     train_teacher,
     training_state_path,
@@ -87,3 +92,16 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     assert policy.is_recurrent and policy.group == "student"
     actions = policy.act(np.zeros((1, layout.STUDENT_OBS_DIM)))
     assert actions.shape == (1, 16) and np.isfinite(actions).all()
+
+
+def test_a_fresh_teacher_acts_on_the_prior():
+    # PyTorch's default init gives unit-variance observations actions of 0.08 on average and
+    # up to 0.45 (0.22 rad at a leg, 2.2 rad/s at a wheel); the shrunk output layer keeps them
+    # within 0.01 of zero, i.e. on the feed-forward.
+    torch.manual_seed(0)
+    obs = TensorDict({"teacher": torch.randn(256, layout.TEACHER_OBS_DIM)}, batch_size=[256])
+    actor = MLPModel(obs, {"actor": ["teacher"]}, "actor", layout.NUM_ACTIONS,
+                     **model_kwargs(teacher_architecture(TeacherTrainConfig())))
+    assert actor(obs).detach().abs().max() > 0.1
+    start_at_prior(actor)
+    assert actor(obs).detach().abs().max() < 0.01
