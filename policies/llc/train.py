@@ -230,6 +230,7 @@ def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool) -> dict:
 # PyTorch's default init the first actions were random residuals on top of it, and in the
 # fifth sitting zero action out-earned the teacher (after 380 iterations) on turning
 # commands: 3.9 against 3.2 reward per step at mu 0.7, turning at 0.5 rad/s, the teacher 0.3.
+# Starting on the prior did not change that: a 140-iteration probe also turned at ~0.3.
 OUTPUT_LAYER_GAIN = 0.01
 
 
