@@ -117,7 +117,13 @@ def run_llc_bench(controller: str = "llc", quick: bool = False) -> dict:
               "yaw_tracking_error_radps": round(float(yaw[pos | neg].mean()), 3),
               "yaw_tracking_error_pos_radps": round(float(yaw[pos].mean()), 3),
               "yaw_tracking_error_neg_radps": round(float(yaw[neg].mean()), 3),
-              "flat_grid_falls": int((log["fell_at"][in_grid] < log["steps"]).sum())}
+              "flat_grid_falls": int((log["fell_at"][in_grid] < log["steps"]).sum()),
+              # each command of the grid: where the policy tracks and where it does not
+              "flat_grid": [{"command": commands[i].tolist(),
+                             "tracking_error_mps": round(float(lin[i]), 3),
+                             "yaw_rate_error_radps": round(float(yaw[i]), 3),
+                             "fell": bool(log["fell_at"][i] < log["steps"])}
+                            for i in np.flatnonzero(in_grid)]}
 
     cruise = rollout(env, policy, seconds, flat, flat, np.tile([1.5, 0.0, 0.0], (n, 1)))
     speed = np.linalg.norm(metrics.lowpass(cruise["v"], 1 / rc.LLC_DT)[..., :2], axis=2)

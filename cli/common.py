@@ -37,6 +37,11 @@ def emit(result: dict, as_json: bool) -> None:
         return
     width = max((len(k) for k in result), default=0)
     for key, value in result.items():
+        if isinstance(value, list) and value and isinstance(value[0], dict):  # a table
+            typer.echo(key)
+            for row in value:
+                typer.echo("  " + "  ".join(f"{k} {v}" for k, v in row.items()))
+            continue
         shown = f"{value:.4g}" if isinstance(value, float) else value
         typer.echo(f"{key:<{width}}  {shown}")
 

@@ -23,6 +23,11 @@ class CurriculumConfig:
     ema: float = 0.2  # weight of a new episode in a tile's success estimate
     mastered_weight: float = 0.1
     exploration: float = 0.05  # probability of a uniformly drawn open tile
+    # Finished episodes on the flat tile before any other tile opens. Without it, terrain
+    # levels opened within 30 PPO iterations while 65 % of the episodes still ended in a fall,
+    # and every teacher lost the turning of its feed-forward prior in those iterations
+    # (0.5 rad/s for a 1 rad/s command with zero action, 0.3 after ~100 iterations).
+    flat_warmup_episodes: int = 5000
 
 
 class TerrainCurriculum:
@@ -31,9 +36,18 @@ class TerrainCurriculum:
         self.cfg = config or CurriculumConfig()
         self.success = np.full((num_types, num_levels), np.nan)
         self.rng = np.random.default_rng(seed)
+        self.episodes = 0  # finished episodes folded in so far
+
+    def warming_up(self) -> bool:
+        return self.episodes < self.cfg.flat_warmup_episodes
 
     def open_tiles(self) -> np.ndarray:
-        """Level 0 is always open; level l opens once level l-1 is not too hard."""
+        """Level 0 is always open; level l opens once level l-1 is not too hard. During the
+        warm-up only the first tile (flat, level 0) is open."""
+        if self.warming_up():
+            only_flat = np.zeros(self.success.shape, bool)
+            only_flat[0, 0] = True
+            return only_flat
         below_ok = np.nan_to_num(self.success[:, :-1], nan=-1.0) >= self.cfg.t_low
         return np.concatenate([np.ones((self.success.shape[0], 1), bool), below_ok], axis=1)
 
@@ -44,9 +58,10 @@ class TerrainCurriculum:
         fitness = np.where(inside, s, 0.0)
         fresh = self.open_tiles() & np.isnan(s)  # unseen but reachable: try them
         mastered = np.nan_to_num(s) >= cfg.t_high
-        w = fitness + fresh * 1.0 + mastered * cfg.mastered_weight
-        if w.sum() == 0:  # everything too hard: fall back to the easiest level
-            w[:, 0] = 1.0
+        open_ = self.open_tiles()
+        w = (fitness + fresh * 1.0 + mastered * cfg.mastered_weight) * open_
+        if w.sum() == 0:  # everything too hard: fall back to the easiest open level
+            w[:, 0] = open_[:, 0]
         return w
 
     def sample(self, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -59,6 +74,7 @@ class TerrainCurriculum:
 
     def update(self, types: np.ndarray, levels: np.ndarray, scores: np.ndarray) -> None:
         """Fold finished episodes' mean success scores into their tiles' estimates."""
+        self.episodes += len(scores)
         for t, lvl, score in zip(types, levels, scores, strict=True):
             old = self.success[t, lvl]
             self.success[t, lvl] = score if np.isnan(old) else (
@@ -66,7 +82,8 @@ class TerrainCurriculum:
 
     def state(self) -> dict:
         """The success table, -1 for unseen tiles (JSON has no NaN)."""
-        return {"success": np.nan_to_num(self.success, nan=-1.0).round(3).tolist()}
+        return {"success": np.nan_to_num(self.success, nan=-1.0).round(3).tolist(),
+                "episodes": self.episodes}
 
     def load_state(self, state: dict) -> None:
         success = np.asarray(state["success"], float)
@@ -74,3 +91,5 @@ class TerrainCurriculum:
             raise ValueError(f"curriculum state of shape {success.shape}, terrain has "
                              f"{self.success.shape} (types x levels)")
         self.success = np.where(success < 0, np.nan, success)
+        # states written before the warm-up existed come from runs past it
+        self.episodes = int(state.get("episodes", self.cfg.flat_warmup_episodes))

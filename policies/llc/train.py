@@ -45,6 +45,10 @@ class TeacherTrainConfig:
     clip_param: float = 0.2
     entropy_coef: float = 0.001
     desired_kl: float = 0.01
+    # Left-right mirrored copies of every mini-batch (policies/llc/symmetry.py), since the
+    # sixth sitting: the teachers so far turned one way better than the other (0.73 / 0.70
+    # rad/s yaw error for +1 / -1) and never learned to step sideways either way.
+    symmetry_augmentation: bool = True
     env: LLCEnvConfig = field(default_factory=LLCEnvConfig)
 
 
@@ -106,7 +110,10 @@ def teacher_runner_cfg(cfg: TeacherTrainConfig) -> dict:
                       "num_mini_batches": cfg.num_mini_batches, "gamma": cfg.gamma,
                       "lam": cfg.lam, "clip_param": cfg.clip_param,
                       "entropy_coef": cfg.entropy_coef, "desired_kl": cfg.desired_kl,
-                      "schedule": "adaptive", "max_grad_norm": 1.0},
+                      "schedule": "adaptive", "max_grad_norm": 1.0,
+                      "symmetry_cfg": {"data_augmentation_func": "policies.llc.symmetry:augment",
+                                       "use_data_augmentation": True}
+                      if cfg.symmetry_augmentation else None},
         "logger": "tensorboard", "check_for_nan": True}
 
 

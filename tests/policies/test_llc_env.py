@@ -154,7 +154,8 @@ def test_tile_parameters_span_the_issue_ranges():
 
 
 def test_minimal_criterion_filter_keeps_the_learnable_band():
-    cur = TerrainCurriculum(2, 3, CurriculumConfig(t_low=0.5, t_high=0.9, exploration=0.0))
+    cur = TerrainCurriculum(2, 3, CurriculumConfig(t_low=0.5, t_high=0.9, exploration=0.0,
+                                                   flat_warmup_episodes=0))
     cur.update(np.array([0, 1]), np.array([0, 0]), np.array([0.7, 0.95]))
     w = cur.weights()
     assert w[0, 0] == pytest.approx(0.7)  # inside (t_l, t_h): fitness = success
@@ -166,12 +167,30 @@ def test_minimal_criterion_filter_keeps_the_learnable_band():
 
 
 def test_curriculum_state_round_trip_keeps_unseen_tiles_unseen():
-    cur = TerrainCurriculum(2, 3, CurriculumConfig(exploration=0.0))
+    cur = TerrainCurriculum(2, 3, CurriculumConfig(exploration=0.0, flat_warmup_episodes=0))
     cur.update(np.array([0]), np.array([0]), np.array([0.7]))
-    again = TerrainCurriculum(2, 3)
+    again = TerrainCurriculum(2, 3, CurriculumConfig(exploration=0.0, flat_warmup_episodes=0))
     again.load_state(cur.state())
-    assert again.success[0, 0] == pytest.approx(0.7)
+    assert again.success[0, 0] == pytest.approx(0.7) and again.episodes == 1
     assert np.isnan(again.success[1, 0]) and np.isnan(again.success[0, 2])
     assert (again.weights() == cur.weights()).all()
     with pytest.raises(ValueError, match=r"shape \(2, 3\), terrain has \(3, 3\)"):
         TerrainCurriculum(3, 3).load_state(cur.state())
+
+
+def test_a_fresh_curriculum_stays_on_flat_ground_through_its_warm_up():
+    cur = TerrainCurriculum(3, 2, CurriculumConfig(flat_warmup_episodes=4), seed=0)
+    types, levels = cur.sample(200)
+    assert (types == 0).all() and (levels == 0).all()  # exploration included
+    cur.update(np.array([0, 0, 0]), np.array([0, 0, 0]), np.array([0.5, 0.5, 0.5]))
+    assert cur.warming_up() and cur.open_tiles().sum() == 1
+    cur.update(np.array([0]), np.array([0]), np.array([0.5]))  # the fourth episode
+    assert not cur.warming_up()
+    # flat level 1 (level 0 at 0.5 >= t_l) and level 0 of the other two types
+    assert cur.open_tiles().sum() == 4
+    types, _ = cur.sample(300)
+    assert set(types.tolist()) == {0, 1, 2}
+    # a state of a run that predates the warm-up is past it
+    old = TerrainCurriculum(3, 2, CurriculumConfig(flat_warmup_episodes=4))
+    old.load_state({"success": cur.state()["success"]})
+    assert not old.warming_up()
