@@ -23,10 +23,11 @@ class CurriculumConfig:
     ema: float = 0.2  # weight of a new episode in a tile's success estimate
     mastered_weight: float = 0.1
     exploration: float = 0.05  # probability of a uniformly drawn open tile
-    # Finished episodes on the flat tile before any other tile opens. Without it, terrain
-    # levels opened within 30 PPO iterations while 65 % of the episodes still ended in a fall,
-    # and every teacher lost the turning of its feed-forward prior in those iterations
-    # (0.5 rad/s for a 1 rad/s command with zero action, 0.3 after ~100 iterations).
+    # Finished episodes on the flat tile before any other tile opens (~85 PPO iterations).
+    # Without it, terrain levels opened within 30 iterations while 65 % of the episodes still
+    # ended in a fall, and every teacher lost the turning of its feed-forward prior then. On
+    # flat ground alone a teacher lost it as well (docs/llc.md, "Training"): the warm-up only
+    # keeps the first, clumsiest iterations off the terrain tiles.
     flat_warmup_episodes: int = 5000
 
 
@@ -56,9 +57,9 @@ class TerrainCurriculum:
         s, cfg = self.success, self.cfg
         inside = (s > cfg.t_low) & (s < cfg.t_high)
         fitness = np.where(inside, s, 0.0)
-        fresh = self.open_tiles() & np.isnan(s)  # unseen but reachable: try them
-        mastered = np.nan_to_num(s) >= cfg.t_high
         open_ = self.open_tiles()
+        fresh = open_ & np.isnan(s)  # unseen but reachable: try them
+        mastered = np.nan_to_num(s) >= cfg.t_high
         w = (fitness + fresh * 1.0 + mastered * cfg.mastered_weight) * open_
         if w.sum() == 0:  # everything too hard: fall back to the easiest open level
             w[:, 0] = open_[:, 0]
