@@ -64,6 +64,7 @@ class LLCRunner:
         self.rng = np.random.default_rng(seed + 2)
         self.ground = twin_ground(world.model, world.data, self.rl.index.base_qpos_adr + 2)
         self.actions = np.zeros((1, layout.NUM_ACTIONS))
+        self.phase = np.zeros(1)  # gait clock (layout.GAIT_PERIOD_S)
 
     def observation(self, command: np.ndarray) -> np.ndarray:
         w, rl = self.world, self.rl
@@ -77,18 +78,21 @@ class LLCRunner:
             normals = np.stack([_normal(self.ground, p) for p in wheels])
             act = w.actuators
             return observe.teacher_observation(qpos, qvel, state, rl, heights, normals,
-                                               self.actions, cmd, 0.8, act.c1[0, 0],
+                                               self.actions, cmd, self.phase, 0.8,
+                                               act.c1[0, 0],
                                                act.c2[0, 0])
         accel, gyro = self.imu.read(d, rc.LLC_DT)
         q, qd = self.encoders.read(d)
         noisy = heights + self.rng.normal(0.0, HEIGHT_NOISE, heights.shape)
         return observe.student_observation(accel[None], gyro[None], q[None], qd[None],
-                                           self.actions, cmd, noisy)
+                                           self.actions, cmd, self.phase, noisy)
 
     def step(self, command: np.ndarray) -> tuple[float, dict]:
         """One 50 Hz step: observe, act, 8 physics steps; returns mean positive power."""
         self.actions = self.policy.act(self.observation(command))
-        legs, wheels = layout.actions_to_targets(self.actions, np.asarray(command, float)[None])
+        legs, wheels = layout.actions_to_targets(self.actions, np.asarray(command, float)[None],
+                                                 self.phase)
+        self.phase = layout.advance_phase(self.phase)
         self.world.set_targets(legs[0], wheels[0])
         power = 0.0
         for _ in range(rc.SUBSTEPS_PER_LLC):

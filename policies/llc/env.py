@@ -88,6 +88,7 @@ class LLCEnv(VecEnv):
         n = c.num_envs
         self.episode_length_buf = torch.zeros(n, dtype=torch.long)
         self.commands = np.zeros((n, 3))
+        self.phase = np.zeros(n)  # gait clock (layout.GAIT_PERIOD_S)
         self.actions = np.zeros((n, 16))
         self.leg_targets = np.tile(rc.DEFAULT_LEG_POSITIONS, (n, 1))
         self.leg_targets_1 = self.leg_targets.copy()
@@ -115,7 +116,9 @@ class LLCEnv(VecEnv):
     def step(self, actions: torch.Tensor):
         c, n, idx = self.cfg, self.num_envs, self.index
         self.actions = np.clip(actions.detach().cpu().numpy().astype(float), -5.0, 5.0)
-        new_legs, new_wheels = layout.actions_to_targets(self.actions, self.commands)
+        new_legs, new_wheels = layout.actions_to_targets(self.actions, self.commands,
+                                                         self.phase)
+        self.phase = layout.advance_phase(self.phase)  # observed with the next step's targets
         tau_sq = np.zeros(n)
         self.positive_power[:] = 0.0
         for k in range(self.substeps):
@@ -217,7 +220,7 @@ class LLCEnv(VecEnv):
         normals = self.terrain.normal(xpos[:, self.rl.wheel_bodies, :2])
         teacher = observe.teacher_observation(
             self.qpos, self.qvel, s, self.rl, heights, normals, self.actions, self.commands,
-            self.friction[:, self.world_geoms[0], 0], self.actuators.c1[:, 0],
+            self.phase, self.friction[:, self.world_geoms[0], 0], self.actuators.c1[:, 0],
             self.actuators.c2[:, 0])
 
         def noisy(x, std):
@@ -232,7 +235,7 @@ class LLCEnv(VecEnv):
                                np.full(4, noise.wheel_velocity)]
         student = observe.student_observation(
             noisy(accel, noise.accel), noisy(gyro, noise.gyro), noisy(q, joint_noise),
-            noisy(qd, velocity_noise), self.actions, self.commands,
+            noisy(qd, velocity_noise), self.actions, self.commands, self.phase,
             noisy(heights + self.height_offset[:, None], noise.heights))
         return TensorDict({"teacher": torch.from_numpy(teacher),
                            "student": torch.from_numpy(student)}, batch_size=[n])
@@ -283,6 +286,7 @@ class LLCEnv(VecEnv):
         lo, hi = (round(t / c.physics_dt) for t in r.latency_s)
         self.latency[ids] = rng.integers(lo, hi + 1, k)
         self.height_offset[ids] = rng.normal(0.0, c.noise.height_offset, k)
+        self.phase[ids] = rng.random(k)
         self.push_timer[ids] = rng.uniform(0, r.push_interval_s, k)
         self.leg_targets[ids] = rc.DEFAULT_LEG_POSITIONS
         self.leg_targets_1[ids] = rc.DEFAULT_LEG_POSITIONS

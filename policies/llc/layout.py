@@ -33,6 +33,26 @@ SCRUB_HAA_BIAS = 0.3  # rad
 SCRUB_FULL_RATE = 0.5  # rad/s
 _HAA = np.array([rc.LEG_JOINTS.index(f"{leg}_HAA") for leg in rc.LEGS])
 _FRONT_SIGN = np.array([1.0 if leg[1] == "F" else -1.0 for leg in rc.LEGS])
+# Lateral gait (docs/llc.md, "Lateral gait prior"): the wheels cannot roll sideways, so
+# v_y is a diagonal trot whose hips sweep the feet across. A gait clock runs all the time
+# (phase in [0, 1), one period GAIT_PERIOD_S); the pair LF + RH swings in the first half,
+# RF + LH in the second. A swinging leg shortens (HFE +d, KFE -2d at the front, mirrored at
+# the back, d = GAIT_LIFT sin(pi s) over the swing's progress s: 9-11 cm at the wheel) and its
+# HAA goes from -A to +A while the stance legs' go back from +A to -A, A = GAIT_HAA_GAIN
+# v_y T / (4 L) for a leg length L, clipped to GAIT_MAX_HAA. The lift fades in over
+# |v_y| < GAIT_FULL_SPEED so that the prior is continuous in the command. Measured with zero
+# action at mu 0.8, 200 Hz, 5 s (sixth sitting): all commands stayed up; v_y 0.27 / -0.22
+# m/s for +-0.6 in place, 0.28 at v_x -1, 0.55 at 2.5 m/s; 0.18-0.30 at mu 0.7-1.0, and
+# hardly any at mu 0.4 (the stance wheels slip).
+GAIT_PERIOD_S = 0.3
+GAIT_LIFT = 0.25  # rad of HFE (twice that of KFE) at mid-swing
+GAIT_HAA_GAIN = 3.0
+GAIT_MAX_HAA = 0.35  # rad; the HAA range is +-0.6
+GAIT_FULL_SPEED = 0.2  # m/s of |v_y| for the full lift
+LEG_LENGTH = 2 * rc.THIGH_LENGTH * float(np.cos(rc.DEFAULT_LEG_POSITIONS[2] / 2))  # 0.459 m
+_HFE = _HAA + 1
+_KFE = _HAA + 2
+_PAIR_OFFSET = np.array([0.0 if leg in ("LF", "RH") else 0.5 for leg in rc.LEGS])
 NOMINAL_BASE_HEIGHT = 0.56  # m, subtracted from the height scan
 NUM_HEIGHTS = LLC_NUM_WHEELS * LLC_POINTS_PER_WHEEL  # 208
 
@@ -47,6 +67,7 @@ STUDENT_TERMS = (
     ("wheel_velocities", 4),  # rad/s
     ("previous_actions", NUM_ACTIONS),
     ("command", 3),  # v_x, v_y, omega_z in the base frame
+    ("gait_phase", 2),  # sin, cos of 2 pi phase (see GAIT_PERIOD_S)
     ("heights", NUM_HEIGHTS),
 )
 TEACHER_TERMS = (
@@ -57,6 +78,7 @@ TEACHER_TERMS = (
     ("wheel_velocities", 4),
     ("previous_actions", NUM_ACTIONS),
     ("command", 3),
+    ("gait_phase", 2),
     ("linear_velocity", 3),  # privileged from here on
     ("wheel_contacts", 4),
     ("wheel_contact_forces", 4),  # normal force / body weight
@@ -78,20 +100,50 @@ def wheel_feedforward(commands: np.ndarray) -> np.ndarray:
     return (v_x - YAW_WHEEL_GAIN * omega * WHEEL_Y) / rc.WHEEL_RADIUS
 
 
-def leg_feedforward(commands: np.ndarray) -> np.ndarray:
-    """(n, 3) commands -> (n, 12) leg posture: the default, hips biased against the wheels'
-    sideways scrub while turning (see SCRUB_HAA_BIAS)."""
+def advance_phase(phase: np.ndarray | float) -> np.ndarray | float:
+    """The gait clock one policy step (LLC_DT) on."""
+    return (phase + rc.LLC_DT / GAIT_PERIOD_S) % 1.0
+
+
+def phase_features(phase: np.ndarray) -> np.ndarray:
+    """(n,) phases -> (n, 2) observation term (sin, cos)."""
+    angle = 2 * np.pi * np.asarray(phase, float)
+    return np.stack([np.sin(angle), np.cos(angle)], axis=-1)
+
+
+def lateral_gait(commands: np.ndarray, phase: np.ndarray) -> np.ndarray:
+    """(n, 3) commands and (n,) gait phases -> (n, 12) leg offsets of the lateral trot."""
+    v_y = commands[:, 1:2]
+    sweep = np.clip(GAIT_HAA_GAIN * v_y * GAIT_PERIOD_S / (4 * LEG_LENGTH), -GAIT_MAX_HAA,
+                    GAIT_MAX_HAA)
+    lift = GAIT_LIFT * np.clip(np.abs(v_y) / GAIT_FULL_SPEED, 0.0, 1.0)
+    leg_phase = (np.asarray(phase, float)[:, None] - _PAIR_OFFSET) % 1.0  # (n, 4)
+    swing = leg_phase < 0.5
+    progress = np.where(swing, leg_phase, leg_phase - 0.5) / 0.5
+    offsets = np.zeros((len(commands), 12))
+    offsets[:, _HAA] = np.where(swing, -1.0, 1.0) * sweep * (1 - 2 * progress)
+    shorten = np.where(swing, lift * np.sin(np.pi * progress), 0.0)
+    offsets[:, _HFE] = _FRONT_SIGN * shorten
+    offsets[:, _KFE] = -2 * _FRONT_SIGN * shorten
+    return offsets
+
+
+def leg_feedforward(commands: np.ndarray, phase: np.ndarray) -> np.ndarray:
+    """(n, 3) commands and (n,) gait phases -> (n, 12) leg posture: the default, hips biased
+    against the wheels' sideways scrub while turning (see SCRUB_HAA_BIAS), and the lateral
+    trot (see GAIT_PERIOD_S)."""
     legs = np.tile(rc.DEFAULT_LEG_POSITIONS, (len(commands), 1))
     turning = np.clip(commands[:, 2:3] / SCRUB_FULL_RATE, -1.0, 1.0)
     legs[:, _HAA] += SCRUB_HAA_BIAS * turning * _FRONT_SIGN
-    return legs
+    return legs + lateral_gait(commands, phase)
 
 
-def actions_to_targets(actions: np.ndarray, commands: np.ndarray
+def actions_to_targets(actions: np.ndarray, commands: np.ndarray, phase: np.ndarray
                        ) -> tuple[np.ndarray, np.ndarray]:
-    """(n, 16) policy actions and (n, 3) commands -> (leg position targets (n, 12), wheel
-    velocity targets (n, 4)): legs around the default posture, wheels around the prior."""
-    legs = leg_feedforward(commands) + LEG_ACTION_SCALE * actions[:, :12]
+    """(n, 16) policy actions, (n, 3) commands and (n,) gait phases -> (leg position targets
+    (n, 12), wheel velocity targets (n, 4)): legs around the prior posture and gait, wheels
+    around the skid-steer prior."""
+    legs = leg_feedforward(commands, phase) + LEG_ACTION_SCALE * actions[:, :12]
     wheels = wheel_feedforward(commands) + WHEEL_ACTION_SCALE * actions[:, 12:]
     return legs, wheels
 
@@ -118,7 +170,11 @@ def layout_signature() -> dict:
                                   "gain": YAW_WHEEL_GAIN},
             "leg_feedforward": {"model": "HAA bias x clip(omega_z / full_rate, -1, 1), "
                                          "front +, hind -",
-                                "haa_bias": SCRUB_HAA_BIAS, "full_rate": SCRUB_FULL_RATE},
+                                "haa_bias": SCRUB_HAA_BIAS, "full_rate": SCRUB_FULL_RATE,
+                                "lateral_gait": {"period_s": GAIT_PERIOD_S, "lift": GAIT_LIFT,
+                                                 "haa_gain": GAIT_HAA_GAIN,
+                                                 "max_haa": GAIT_MAX_HAA,
+                                                 "full_speed": GAIT_FULL_SPEED}},
             "nominal_base_height": NOMINAL_BASE_HEIGHT,
             "default_leg_positions": rc.DEFAULT_LEG_POSITIONS.tolist(),
             "command_ranges": {k: list(v) for k, v in COMMAND_RANGES.items()},

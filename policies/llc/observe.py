@@ -90,7 +90,7 @@ def height_scan(qpos, xpos, rl: RobotLayout, yaw: np.ndarray, ground: Ground) ->
 
 
 def teacher_observation(qpos, qvel, state: dict, rl: RobotLayout, heights, normals, actions,
-                        commands, friction, c1, c2) -> np.ndarray:
+                        commands, phase, friction, c1, c2) -> np.ndarray:
     """(n, TEACHER_OBS_DIM): noiseless proprioception, privileged state, heights."""
     q, qd = qpos[:, rl.index.qpos_adr], qvel[:, rl.index.dof_adr]
     n = len(qpos)
@@ -98,7 +98,8 @@ def teacher_observation(qpos, qvel, state: dict, rl: RobotLayout, heights, norma
         "angular_velocity": state["omega"], "gravity": state["gravity"],
         "leg_joint_positions": q[:, :NUM_LEG] - rc.DEFAULT_LEG_POSITIONS,
         "leg_joint_velocities": qd[:, :NUM_LEG], "wheel_velocities": qd[:, NUM_LEG:],
-        "previous_actions": actions, "command": commands, "linear_velocity": state["v"],
+        "previous_actions": actions, "command": commands,
+        "gait_phase": layout.phase_features(phase), "linear_velocity": state["v"],
         "wheel_contacts": state["wheel_contact"].astype(float),
         "wheel_contact_forces": state["wheel_force"] / (rl.index.mass * 9.81),
         "wheel_terrain_normals": normals.reshape(n, 12),
@@ -108,11 +109,12 @@ def teacher_observation(qpos, qvel, state: dict, rl: RobotLayout, heights, norma
         "heights": heights})
 
 
-def student_observation(accel, gyro, joint_q, joint_qd, actions, commands,
+def student_observation(accel, gyro, joint_q, joint_qd, actions, commands, phase,
                         heights) -> np.ndarray:
     """(n, STUDENT_OBS_DIM) from what the robot measures (already noisy where it is)."""
     return layout.concat_terms(layout.STUDENT_TERMS, {
         "imu_linear_acceleration": accel, "imu_angular_velocity": gyro,
         "leg_joint_positions": joint_q[:, :NUM_LEG] - rc.DEFAULT_LEG_POSITIONS,
         "leg_joint_velocities": joint_qd[:, :NUM_LEG], "wheel_velocities": joint_qd[:, NUM_LEG:],
-        "previous_actions": actions, "command": commands, "heights": heights})
+        "previous_actions": actions, "command": commands,
+        "gait_phase": layout.phase_features(phase), "heights": heights})

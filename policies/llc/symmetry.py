@@ -9,7 +9,8 @@ robot with its left and right legs swapped; base-frame vectors then reflect like
 vectors (v_y flips), angular velocities are axial (omega_x and omega_z flip), HAA angles
 (axis x) flip while HFE, KFE and wheel angles (axis y) keep their sign, and the world-frame
 terrain normals flip their y component. A ring point of the height scan at angle a goes to
-the point at -a of the mirrored wheel's ring.
+the point at -a of the mirrored wheel's ring, and the gait clock is half a period on (the
+trot's diagonal pairs swap).
 """
 
 import numpy as np
@@ -64,6 +65,8 @@ TERM_MIRRORS = {
     "linear_velocity": lambda: (np.arange(3), POLAR),
     "imu_linear_acceleration": lambda: (np.arange(3), POLAR),
     "command": lambda: (np.arange(3), np.array([1.0, -1.0, -1.0])),  # v_x, v_y, omega_z
+    # the mirror swaps the trot's diagonal pairs: half a period on, (sin, cos) -> -(sin, cos)
+    "gait_phase": lambda: (np.arange(2), np.array([-1.0, -1.0])),
     "leg_joint_positions": lambda: _per_wheel(3, JOINT_SIGN),
     "leg_joint_velocities": lambda: _per_wheel(3, JOINT_SIGN),
     "wheel_velocities": lambda: _per_wheel(1),

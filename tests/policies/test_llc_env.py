@@ -47,7 +47,7 @@ def test_action_scaling_to_targets():
     actions = np.zeros((1, 16))
     actions[0, 0] = 1.0
     actions[0, 12:] = 0.5
-    legs, wheels = layout.actions_to_targets(actions, np.zeros((1, 3)))
+    legs, wheels = layout.actions_to_targets(actions, np.zeros((1, 3)), np.zeros(1))
     assert legs[0, 0] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[0] + layout.LEG_ACTION_SCALE)
     assert legs[0, 1:] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[1:])
     assert wheels[0] == pytest.approx([0.5 * layout.WHEEL_ACTION_SCALE] * 4)
@@ -59,7 +59,7 @@ def test_feedforward_rolls_and_turns_at_the_command():
     # the right ones at +0.6058 m/s; the HAA joints lean by 0.3 rad (front +, hind -) from
     # 0.5 rad/s on, by 0.15 rad at 0.25 rad/s, and the other way when turning right.
     legs, wheels = layout.actions_to_targets(np.zeros((4, 16)), np.array(
-        [[1.4, 0.5, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.25], [0.0, 0.0, -0.5]]))
+        [[1.4, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.25], [0.0, 0.0, -0.5]]), np.zeros(4))
     assert wheels[0] == pytest.approx([10.0] * 4)
     assert legs[0] == pytest.approx(rc.DEFAULT_LEG_POSITIONS)
     left = np.array([leg[0] == "L" for leg in rc.LEGS])
@@ -72,6 +72,45 @@ def test_feedforward_rolls_and_turns_at_the_command():
     assert legs[3][haa] - rc.DEFAULT_LEG_POSITIONS[haa] == pytest.approx(-lean)
     other = np.setdiff1d(np.arange(12), haa)
     assert legs[1][other] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[other])
+
+
+def test_lateral_gait_by_hand():
+    # v_y = 0.6 m/s: HAA sweep A = 3 x 0.6 x 0.3 / (4 x 0.459) = 0.294 rad, full lift 0.25.
+    # At phase 0.125 the pair LF + RH is a quarter into its swing: HAA -A (1 - 2 x 0.25) =
+    # -0.147, shortened by 0.25 sin(pi / 4) = 0.177 rad of HFE (front +, hind -) and twice
+    # that of KFE; RF + LH are a quarter into their stance: HAA +0.147, not lifted.
+    offsets = layout.lateral_gait(np.array([[0.0, 0.6, 0.0], [0.0, 1.2, 0.0], [0.0, 0.1, 0.0],
+                                            [1.0, 0.0, 0.5]]), np.array([0.125, 0.0, 0.25, 0.3]))
+    j = {name: i for i, name in enumerate(rc.LEG_JOINTS)}
+    lf = [offsets[0, j[f"LF_{x}"]] for x in ("HAA", "HFE", "KFE")]
+    rh = [offsets[0, j[f"RH_{x}"]] for x in ("HAA", "HFE", "KFE")]
+    rf = [offsets[0, j[f"RF_{x}"]] for x in ("HAA", "HFE", "KFE")]
+    assert lf == pytest.approx([-0.1471, 0.1768, -0.3536], abs=1e-4)
+    assert rh == pytest.approx([-0.1471, -0.1768, 0.3536], abs=1e-4)
+    assert rf == pytest.approx([0.1471, 0.0, 0.0], abs=1e-4)
+    assert offsets[1, j["LF_HAA"]] == pytest.approx(-0.35)  # 0.588 clipped at 0.35
+    # v_y = 0.1: half the lift, mid-swing (phase 0.25): 0.125 rad of HFE
+    assert offsets[2, j["LF_HFE"]] == pytest.approx(0.125)
+    assert not offsets[3].any()  # no v_y, no gait
+    assert layout.advance_phase(0.9) == pytest.approx((0.9 + 0.02 / 0.3) % 1.0)
+
+
+def test_zero_actions_step_sideways_on_the_prior(env):
+    # The lateral trot alone moves the base the commanded way at mu 0.8 (0.27 / -0.22 m/s for
+    # +-0.6 in the sixth sitting's measurement), payload and gains randomized, and it stays up.
+    commands = np.tile([0.0, 0.6, 0.0], (8, 1))
+    commands[4:, 1] = -0.6
+    env.evaluate(np.zeros(8, int), np.zeros(8, int), commands)
+    env.friction[:, env.world_geoms, 0] = 0.8
+    v_y, height = [], []
+    for k in range(150):
+        env.step(torch.zeros(8, layout.NUM_ACTIONS))
+        height.append(env._state()["height"])
+        if k >= 50:
+            v_y.append(env._state()["v"][:, 1])
+    mean = np.mean(v_y, axis=0)
+    assert np.all(mean[:4] > 0.15) and np.all(mean[4:] < -0.15), mean
+    assert np.min(height) > 0.38
 
 
 def test_zero_actions_drive_forward_on_the_prior(env):

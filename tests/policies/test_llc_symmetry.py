@@ -77,6 +77,7 @@ def test_mirrored_commands_give_mirrored_observations_in_the_simulator():
     for name in ("kp", "kd", "c1", "c2"):
         getattr(env.actuators, name)[1] = getattr(env.actuators, name)[0]
     env.latency[1] = env.latency[0]
+    env.phase[1] = (env.phase[0] + 0.5) % 1.0  # the mirror swaps the trot's diagonal pairs
     env.batch.forward()
     actions = torch.zeros(2, layout.NUM_ACTIONS)
     actions[0, 0], actions[0, 12] = 0.2, 0.3  # LF_HAA out, LF wheel faster
