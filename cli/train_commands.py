@@ -6,7 +6,7 @@ from typing import Annotated
 
 import typer
 
-from cli.common import JsonOption, emit
+from cli.common import JsonOption, emit, fail
 
 train_app = typer.Typer(no_args_is_help=True, help="Train the controllers (long-running).")
 
@@ -22,14 +22,23 @@ Fresh = Annotated[bool, typer.Option("--fresh", help="Do not resume from the run
 @train_app.command("llc-teacher")
 def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: Hours = 2.0,
                 run_dir: RunDir = None, out: Out = None, fresh: Fresh = False,
+                widen_from: Annotated[Path | None, typer.Option(
+                    "--widen-from", help="Start from this teacher checkpoint (and its training "
+                    "state), trained before observation terms were added.")] = None,
                 as_json: JsonOption = False) -> None:
     """Privileged teacher MLP with PPO on the parameterized terrains."""
+    from policies.checkpoints import CheckpointError
     from policies.llc.train import TeacherTrainConfig, train_teacher, with_overrides
 
     cfg = with_overrides(TeacherTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
     if iterations is not None:
         cfg = replace(cfg, iterations=iterations)
-    emit(train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh), as_json)
+    try:
+        summary = train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh,
+                                widen_from=widen_from)
+    except CheckpointError as err:
+        fail(str(err))
+    emit(summary, as_json)
 
 
 @train_app.command("llc-student")

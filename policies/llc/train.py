@@ -139,13 +139,15 @@ def _command_line() -> str:
     return " ".join(shlex.quote(a) for a in [Path(sys.argv[0]).name, *sys.argv[1:]])
 
 
+def _metadata(checkpoint: Path) -> dict:
+    meta = checkpoint.with_suffix(".json")
+    return json.loads(meta.read_text()) if meta.is_file() else {}
+
+
 def _earlier_sittings(out: Path) -> list[dict]:
     """The commands that trained the checkpoint being resumed, from its metadata, so that the
     exported metadata lists every sitting and not only the last one."""
-    meta = out.with_suffix(".json")
-    if not meta.is_file():
-        return []
-    return json.loads(meta.read_text()).get("sittings", [])
+    return _metadata(out).get("sittings", [])
 
 
 def training_state_path(out: Path) -> Path:
@@ -162,6 +164,7 @@ def save_training_state(runner, out: Path, cfg) -> None:
     """The full runner state (rsl-rl format, with the env's curricula as its infos) and a
     metadata file saying what it is."""
     path = training_state_path(out)
+    path.parent.mkdir(parents=True, exist_ok=True)
     runner.save(str(path), infos={"curriculum": runner.env.curriculum_state()})
     path.with_suffix(".json").write_text(json.dumps({
         "kind": "rsl-rl training state", "policy_checkpoint": out.name,
@@ -184,11 +187,15 @@ def _on_all_cores(update):
     return wrapped
 
 
-def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool) -> dict:
-    """Chunks of `save_interval` iterations until done or out of wall-clock; export each."""
+def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
+           seed: tuple[Path, Path] | None = None) -> dict:
+    """Chunks of `save_interval` iterations until done or out of wall-clock; export each.
+    `seed` (training state, policy checkpoint) starts a run that has nothing to resume from."""
     runner.alg.update = _on_all_cores(runner.alg.update)
     latest = _latest(run_dir) if resume else None
-    if latest is None and resume and training_state_path(out).is_file():
+    if latest is None and seed is not None:
+        latest = seed[0]
+    elif latest is None and resume and training_state_path(out).is_file():
         latest = training_state_path(out)  # a fresh clone: continue the committed run
     if latest is not None:
         log.info("resuming from %s", latest)
@@ -206,7 +213,8 @@ def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool) -> dict:
             runner.alg.learning_rate = runner.alg.optimizer.param_groups[0]["lr"]
     start = time.time()
     env_steps_per_it = cfg.num_steps_per_env * cfg.env.num_envs
-    sittings = _earlier_sittings(out) if latest is not None else []
+    sittings = [] if latest is None else _earlier_sittings(
+        seed[1] if seed is not None and latest == seed[0] else out)
     this_sitting = {"command": _command_line(),
                     "start_iteration": runner.current_learning_iteration}
     while runner.current_learning_iteration < cfg.iterations:
@@ -249,14 +257,40 @@ def start_at_prior(actor: torch.nn.Module) -> None:
         last.bias.zero_()
 
 
+def widened_seed(source: Path, run_dir: Path) -> Path:
+    """The training state beside the teacher checkpoint `source`, widened to the code's
+    teacher layout (policies/llc/widen.py) and written into the run folder."""
+    from policies.checkpoints import CheckpointError
+    from policies.llc.widen import WidenError, widen_training_state
+
+    state_path, old = training_state_path(source), _metadata(source).get("layout")
+    if not state_path.is_file() or old is None:
+        raise CheckpointError(f"{source}: widening needs its metadata and {state_path.name}")
+    try:
+        state = widen_training_state(torch.load(state_path, map_location="cpu",
+                                                weights_only=True),
+                                     old["teacher_terms"], layout.TEACHER_TERMS)
+    except WidenError as err:
+        raise CheckpointError(f"{source}: cannot widen to this layout: {err}") from err
+    seed = run_dir / f"widened_{source.stem}.pt"
+    torch.save(state, seed)
+    return seed
+
+
 def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = None,
-                  resume: bool = True) -> dict:
+                  resume: bool = True, widen_from: Path | None = None) -> dict:
+    """PPO on the teacher; `widen_from` (a teacher checkpoint of a layout with fewer
+    observation terms) seeds a run that has nothing of its own to resume from."""
     torch.set_num_threads(1)  # both cores step MuJoCo; torch on one thread avoids a 25x slowdown
     run_dir.mkdir(parents=True, exist_ok=True)
     env = LLCEnv(cfg.env)
     runner = OnPolicyRunner(env, teacher_runner_cfg(cfg), log_dir=str(run_dir))
     out = out or CHECKPOINT_DIR / "llc_teacher.pt"
-    if not resume or (_latest(run_dir) is None and not training_state_path(out).is_file()):
+    own = _latest(run_dir) is not None and resume
+    seed = None
+    if widen_from is not None and not own:
+        seed = (widened_seed(Path(widen_from), run_dir), Path(widen_from))
+    elif not resume or (not own and not training_state_path(out).is_file()):
         start_at_prior(runner.alg.get_policy())
     arch = teacher_architecture(cfg)
 
@@ -266,7 +300,7 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
                          "config": asdict(cfg), "curriculum": env.curriculum_state(),
                          **progress})
 
-    return _train(runner, cfg, run_dir, out, export, resume)
+    return _train(runner, cfg, run_dir, out, export, resume, seed)
 
 
 def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = None,
