@@ -32,18 +32,38 @@ def test_student_drives_forward_at_one_metre_per_second(flat):
     assert result["distance_m"] >= 4.0
 
 
-@pytest.mark.parametrize("omega", [1.0, -1.0])
-def test_student_turns_the_commanded_way(flat, omega):
+def _hold(flat, command, seconds: float = 3.0) -> tuple[float, float]:
+    """Turned angle (rad) and sideways travel in the starting heading's frame (m) of the
+    student holding a command in the flat twin; fails on a fall."""
     world = World(flat, lidars=(), with_people=False)
     runner = LLCRunner(world, LLCPolicy.load("llc"))
+    base = runner.rl.index.base_qpos_adr
+    start = world.data.qpos[base:base + 2].copy()
     yaw = []
-    for _ in range(150):  # 3 s
-        _, state = runner.step(np.array([0.0, 0.0, omega]))
+    for _ in range(round(seconds / 0.02)):
+        _, state = runner.step(np.asarray(command, float))
         assert not state["fallen"][0]
         yaw.append(state["yaw"][0])
-    turned = np.sum(np.diff(np.unwrap(yaw)))
+    dx, dy = world.data.qpos[base:base + 2] - start
+    return float(np.sum(np.diff(np.unwrap(yaw)))), float(-np.sin(yaw[0]) * dx
+                                                          + np.cos(yaw[0]) * dy)
+
+
+@pytest.mark.parametrize("omega", [1.0, -1.0])
+def test_student_turns_the_commanded_way(flat, omega):
+    turned, _ = _hold(flat, (0.0, 0.0, omega))
+    # At least 1.5 rad in 3 s (3 rad would be perfect tracking). The seventh sitting's student
+    # turns 2.08 rad each way; the fifth sitting's turned 0.67 / 1.29 rad (the floor was 0.5).
     assert np.sign(turned) == np.sign(omega)
-    # At least 0.5 rad in 3 s, measurably more than drift. The fifth sitting's student turns
-    # 0.67 rad for +1 and 1.29 rad for -1 (the second sitting's: over 1 rad each way, the
-    # floor until then); turning in place is the LLC's weakest skill (docs/llc.md, "Status").
-    assert abs(turned) > 0.5
+    assert abs(turned) > 1.5
+
+
+@pytest.mark.parametrize("v_y", [0.6, -0.6])
+def test_student_steps_sideways_the_commanded_way(flat, v_y):
+    # The wheels cannot roll sideways: this is the lateral trot (docs/llc.md). The seventh
+    # sitting's student covers 0.85 / -0.86 m in 3 s (1.8 m would be perfect tracking); the
+    # students before it had no gait for it (bench: 0.71 m/s error for |v_y| = 0.6).
+    turned, sideways = _hold(flat, (0.0, v_y, 0.0))
+    assert np.sign(sideways) == np.sign(v_y)
+    assert abs(sideways) > 0.5
+    assert abs(turned) < 0.5
