@@ -288,6 +288,9 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
     out = out or CHECKPOINT_DIR / "llc_teacher.pt"
     own = _latest(run_dir) is not None and resume
     seed = None
+    if widen_from is not None and own:
+        log.info("the run folder has checkpoints of its own: resuming those, not %s",
+                 widen_from)
     if widen_from is not None and not own:
         seed = (widened_seed(Path(widen_from), run_dir), Path(widen_from))
     elif not resume or (not own and not training_state_path(out).is_file()):
