@@ -95,22 +95,28 @@ def test_lateral_gait_by_hand():
     assert layout.advance_phase(0.9) == pytest.approx((0.9 + 0.02 / 0.3) % 1.0)
 
 
+def _zero_action_rates(env, commands: np.ndarray, friction: float, key: str, axis: int):
+    """Mean of state[key][:, axis] over seconds 1-3 of zero action on flat ground, and the
+    lowest base height on the way."""
+    env.evaluate(np.zeros(8, int), np.zeros(8, int), commands)
+    env.friction[:, env.world_geoms, 0] = friction
+    rates, height = [], []
+    for k in range(150):
+        env.step(torch.zeros(8, layout.NUM_ACTIONS))
+        height.append(env._state()["height"])
+        if k >= 50:
+            rates.append(env._state()[key][:, axis])
+    return np.mean(rates, axis=0), np.min(height)
+
+
 def test_zero_actions_step_sideways_on_the_prior(env):
     # The lateral trot alone moves the base the commanded way at mu 0.8 (0.27 / -0.22 m/s for
     # +-0.6 in the sixth sitting's measurement), payload and gains randomized, and it stays up.
     commands = np.tile([0.0, 0.6, 0.0], (8, 1))
     commands[4:, 1] = -0.6
-    env.evaluate(np.zeros(8, int), np.zeros(8, int), commands)
-    env.friction[:, env.world_geoms, 0] = 0.8
-    v_y, height = [], []
-    for k in range(150):
-        env.step(torch.zeros(8, layout.NUM_ACTIONS))
-        height.append(env._state()["height"])
-        if k >= 50:
-            v_y.append(env._state()["v"][:, 1])
-    mean = np.mean(v_y, axis=0)
+    mean, lowest = _zero_action_rates(env, commands, 0.8, "v", 1)
     assert np.all(mean[:4] > 0.15) and np.all(mean[4:] < -0.15), mean
-    assert np.min(height) > 0.38
+    assert lowest > 0.38
 
 
 def test_zero_actions_drive_forward_on_the_prior(env):
@@ -128,17 +134,9 @@ def test_zero_actions_turn_both_ways_on_the_prior(env):
     # gains randomized (without the bias it sank below 0.33 m and fell within 2.4-3.1 s).
     commands = np.tile([0.0, 0.0, 1.0], (8, 1))
     commands[4:, 2] = -1.0
-    env.evaluate(np.zeros(8, int), np.zeros(8, int), commands)
-    env.friction[:, env.world_geoms, 0] = 0.7
-    omega, height = [], []
-    for k in range(150):
-        env.step(torch.zeros(8, layout.NUM_ACTIONS))
-        height.append(env._state()["height"])
-        if k >= 50:
-            omega.append(env._state()["omega"][:, 2])
-    rate = np.mean(omega, axis=0)
+    rate, lowest = _zero_action_rates(env, commands, 0.7, "omega", 2)
     assert np.all(rate[:4] > 0.35) and np.all(rate[4:] < -0.35)
-    assert np.min(height) > 0.38
+    assert lowest > 0.38
 
 
 def test_sampled_turn_rates_are_capped_by_the_centripetal_acceleration():
