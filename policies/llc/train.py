@@ -283,17 +283,17 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
     observation terms) seeds a run that has nothing of its own to resume from."""
     torch.set_num_threads(1)  # both cores step MuJoCo; torch on one thread avoids a 25x slowdown
     run_dir.mkdir(parents=True, exist_ok=True)
-    env = LLCEnv(cfg.env)
-    runner = OnPolicyRunner(env, teacher_runner_cfg(cfg), log_dir=str(run_dir))
     out = out or CHECKPOINT_DIR / "llc_teacher.pt"
     own = _latest(run_dir) is not None and resume
     seed = None
     if widen_from is not None and own:
         log.info("the run folder has checkpoints of its own: resuming those, not %s",
                  widen_from)
-    if widen_from is not None and not own:
+    elif widen_from is not None:  # before building the env: a bad source fails at once
         seed = (widened_seed(Path(widen_from), run_dir), Path(widen_from))
-    elif not resume or (not own and not training_state_path(out).is_file()):
+    env = LLCEnv(cfg.env)
+    runner = OnPolicyRunner(env, teacher_runner_cfg(cfg), log_dir=str(run_dir))
+    if seed is None and (not resume or (not own and not training_state_path(out).is_file())):
         start_at_prior(runner.alg.get_policy())
     arch = teacher_architecture(cfg)
 
