@@ -135,6 +135,18 @@ def _latest(run_dir: Path) -> Path | None:
     return Path(max(runs, key=lambda p: int(re.findall(r"(\d+)\.pt$", p)[0]))) if runs else None
 
 
+def set_aside_earlier_run(run_dir: Path) -> Path | None:
+    """A fresh run must neither resume from nor mix its checkpoints with an earlier run in the
+    same folder (the next resume would pick the highest-numbered one, whichever run it is
+    from): the folder is renamed, nothing deleted, and the new run starts in an empty one."""
+    if _latest(run_dir) is None:
+        return None
+    aside = run_dir.with_name(f"{run_dir.name}-{time.strftime('%Y%m%d-%H%M%S')}")
+    run_dir.rename(aside)
+    log.info("fresh run: the earlier run in %s is kept in %s", run_dir, aside)
+    return aside
+
+
 def _command_line() -> str:
     return " ".join(shlex.quote(a) for a in [Path(sys.argv[0]).name, *sys.argv[1:]])
 
@@ -188,9 +200,12 @@ def _on_all_cores(update):
 
 
 def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
-           seed: tuple[Path, Path] | None = None) -> dict:
+           seed: tuple[Path, Path] | None = None, after_resume=None,
+           sitting: dict | None = None) -> dict:
     """Chunks of `save_interval` iterations until done or out of wall-clock; export each.
-    `seed` (training state, policy checkpoint) starts a run that has nothing to resume from."""
+    `seed` (training state, policy checkpoint) starts a run that has nothing to resume from;
+    `after_resume(runner)` runs once a saved state is loaded; `sitting` goes into this
+    sitting's entry of the metadata."""
     runner.alg.update = _on_all_cores(runner.alg.update)
     latest = _latest(run_dir) if resume else None
     if latest is None and seed is not None:
@@ -211,12 +226,14 @@ def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
         if hasattr(runner.alg, "schedule"):  # PPO: keep the adapted learning rate, which
             # would otherwise restart at the configured one and upset the resumed policy
             runner.alg.learning_rate = runner.alg.optimizer.param_groups[0]["lr"]
+        if after_resume is not None:
+            after_resume(runner)
     start = time.time()
     env_steps_per_it = cfg.num_steps_per_env * cfg.env.num_envs
     sittings = [] if latest is None else _earlier_sittings(
         seed[1] if seed is not None and latest == seed[0] else out)
     this_sitting = {"command": _command_line(),
-                    "start_iteration": runner.current_learning_iteration}
+                    "start_iteration": runner.current_learning_iteration, **(sitting or {})}
     while runner.current_learning_iteration < cfg.iterations:
         chunk = min(cfg.save_interval, cfg.iterations - runner.current_learning_iteration)
         runner.learn(chunk)
@@ -282,6 +299,8 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
     """PPO on the teacher; `widen_from` (a teacher checkpoint of a layout with fewer
     observation terms) seeds a run that has nothing of its own to resume from."""
     torch.set_num_threads(1)  # both cores step MuJoCo; torch on one thread avoids a 25x slowdown
+    if not resume:
+        set_aside_earlier_run(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
     out = out or CHECKPOINT_DIR / "llc_teacher.pt"
     own = _latest(run_dir) is not None and resume
@@ -311,8 +330,11 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
     from policies.checkpoints import load_checkpoint
 
     torch.set_num_threads(1)
+    teacher_path = Path(cfg.teacher_checkpoint)
+    teacher = load_checkpoint(teacher_path, layout.layout_signature())
+    if not resume:
+        set_aside_earlier_run(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
-    teacher = load_checkpoint(Path(cfg.teacher_checkpoint), layout.layout_signature())
     env = LLCEnv(cfg.env)
     runner = DistillationRunner(env, student_runner_cfg(cfg, teacher["architecture"]),
                                 log_dir=str(run_dir))
@@ -326,13 +348,23 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         if curriculum is not None:
             env.load_curriculum_state(curriculum)
     arch = student_architecture(cfg)
+    teacher_iterations = _metadata(teacher_path).get("iterations")
+
+    def distil_from_the_configured_teacher(r):
+        # a training state holds the teacher it was distilled from; a resumed student learns
+        # from the configured one instead (e.g. a teacher that has trained on since)
+        r.alg.load({"actor_state_dict": teacher["state_dict"]}, None, strict=True)
+        log.info("distilling from %s (%s iterations)", teacher_path, teacher_iterations)
 
     def export(r, progress):
         save_checkpoint(out, r.alg.get_policy().state_dict(), arch, layout.layout_signature(),
                         {"kind": "llc_student", "command": _command_line(),
-                         "config": asdict(cfg), "teacher": cfg.teacher_checkpoint, **progress})
+                         "config": asdict(cfg), "teacher": cfg.teacher_checkpoint,
+                         "teacher_iterations": teacher_iterations, **progress})
 
-    return _train(runner, cfg, run_dir, out, export, resume)
+    return _train(runner, cfg, run_dir, out, export, resume,
+                  after_resume=distil_from_the_configured_teacher,
+                  sitting={"teacher_iterations": teacher_iterations})
 
 
 def _teacher_curriculum(teacher_checkpoint: Path) -> dict | None:

@@ -16,6 +16,7 @@ from policies.llc.train import (
     StudentTrainConfig,
     TeacherTrainConfig,
     model_kwargs,
+    set_aside_earlier_run,
     start_at_prior,
     teacher_architecture,
     train_student,
@@ -92,6 +93,36 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     assert policy.is_recurrent and policy.group == "student"
     actions = policy.act(np.zeros((1, layout.STUDENT_OBS_DIM)))
     assert actions.shape == (1, 16) and np.isfinite(actions).all()
+
+    # resuming with another teacher distils from that one, not from the teacher stored in the
+    # student's training state (rsl-rl's load restores it)
+    first = load_checkpoint(teacher_out, layout.layout_signature())
+    moved = {k: v + 0.25 if v.is_floating_point() else v for k, v in first["state_dict"].items()}
+    other_teacher = tmp_path / "other_teacher.pt"
+    save_checkpoint(other_teacher, moved, first["architecture"], layout.layout_signature(),
+                    {"kind": "llc_teacher", "iterations": 99})
+    train_student(replace(student_cfg, iterations=3, teacher_checkpoint=str(other_teacher)),
+                  tmp_path / "student_run", student_out)
+    state = torch.load(training_state_path(student_out), weights_only=False)
+    for name, value in moved.items():
+        assert torch.equal(state["teacher_state_dict"][name], value), name
+    sittings = json.loads(student_out.with_suffix(".json").read_text())["sittings"]
+    assert [(x["start_iteration"], x["teacher_iterations"]) for x in sittings] == [(0, 4),
+                                                                                 (2, 99)]
+
+
+def test_a_fresh_run_sets_the_earlier_one_aside(tmp_path):
+    run = tmp_path / "llc_teacher"
+    assert set_aside_earlier_run(run) is None  # nothing there: nothing to do
+    run.mkdir()
+    (run / "curriculum.json").write_text("{}")
+    assert set_aside_earlier_run(run) is None  # no checkpoints: the folder is reused
+    (run / "model_120.pt").write_bytes(b"weights")
+    aside = set_aside_earlier_run(run)
+    assert not run.exists() and aside.parent == tmp_path
+    assert aside.name.startswith("llc_teacher-")
+    assert (aside / "model_120.pt").read_bytes() == b"weights"
+    assert (aside / "curriculum.json").read_text() == "{}"
 
 
 def test_a_fresh_teacher_acts_on_the_prior():
