@@ -17,6 +17,7 @@ WHEEL_ACTION_SCALE = 5.0  # rad/s per unit action (0.7 m/s), on top of the feed-
 # Wheel positions across the base (m, +y left), for the feed-forward below: hip offset +
 # thigh offset + wheel offset of sim/robot/gen_robot_xml.py.
 WHEEL_Y = np.array([0.26 if leg[0] == "L" else -0.26 for leg in rc.LEGS])
+WHEEL_X = np.array([0.30 if leg[1] == "F" else -0.30 for leg in rc.LEGS])  # hips over wheels
 # Skid-steering prior (docs/llc.md, "Skid-steer kinematics"). With every wheel sliding on
 # isotropic Coulomb friction, the yaw moments balance at Omega = g omega y^2 / (x^2 + y^2)
 # for wheels at (+-x, +-y) = (+-0.30, +-0.26) m and a differential gain g, whatever the
@@ -49,6 +50,21 @@ GAIT_LIFT = 0.25  # rad of HFE (twice that of KFE) at mid-swing
 GAIT_HAA_GAIN = 3.0
 GAIT_MAX_HAA = 0.35  # rad; the HAA range is +-0.6
 GAIT_FULL_SPEED = 0.2  # m/s of |v_y| for the full lift
+# Stepping turns (docs/llc.md, "Turning gait", ninth sitting). Rolling, the robot turns only by
+# scrubbing its wheels sideways, and every teacher learned to cancel most of the skid-steer
+# prior instead (residuals of -3.4..-5.3 rad/s against the +-4.3 differential, hips against
+# the scrub bias) because scrubbing toppled robots. The same trot carries turning: a hip at
+# x along the base moves sideways at omega_z x, so each leg's sweep follows its own lateral
+# hip speed v_y + omega_z x. Stance feet then need no sideways slip, the wheels only the
+# kinematic differential (gain 1) and the hips no scrub bias. The trot fades in between
+# |omega_z| = TURN_GAIT_START and TURN_GAIT_FULL; slower turns keep rolling on the skid-steer
+# prior, so that course corrections do not make the robot step. Measured with zero action
+# at 200 Hz (48 robots, friction, payload and gains randomized, seconds 1-5): yaw rate
+# 0.94 / -0.97 rad/s for +-1 in place, 1.00 at 1 m/s, -1.06 at -1 m/s, 0.92 at 2 m/s (46
+# of 48 up), 0.44 for 0.5; the skid-steer prior alone gave 0.46 / -0.43, 0.38, -0.39 and
+# 0.17 (7 of 48 up).
+TURN_GAIT_START = 0.2  # rad/s
+TURN_GAIT_FULL = 0.5  # rad/s
 LEG_LENGTH = 2 * rc.THIGH_LENGTH * float(np.cos(rc.DEFAULT_LEG_POSITIONS[2] / 2))  # 0.459 m
 _HFE = _HAA + 1
 _KFE = _HAA + 2
@@ -91,13 +107,20 @@ STUDENT_OBS_DIM = sum(n for _, n in STUDENT_TERMS)
 TEACHER_OBS_DIM = sum(n for _, n in TEACHER_TERMS)
 
 
+def turn_gait_fraction(commands: np.ndarray) -> np.ndarray:
+    """(n, 3) commands -> (n, 1) share of a turn carried by stepping (see TURN_GAIT_START)."""
+    return np.clip((np.abs(commands[:, 2:3]) - TURN_GAIT_START)
+                   / (TURN_GAIT_FULL - TURN_GAIT_START), 0.0, 1.0)
+
+
 def wheel_feedforward(commands: np.ndarray) -> np.ndarray:
     """(n, 3) commands -> (n, 4) wheel speeds (rad/s) that roll the base at v_x and turn it
-    at omega_z (skid-steering, see YAW_WHEEL_GAIN): a prior, so that the policy learns
-    residuals on top of driving rather than driving itself (v_y has no prior: it needs the
-    legs)."""
+    at omega_z: a prior, so that the policy learns residuals on top of driving rather than
+    driving itself (v_y has no prior on the wheels: it needs the legs). The differential gain
+    goes from the skid-steer YAW_WHEEL_GAIN to the kinematic 1 as the stepping turn fades in."""
     v_x, omega = commands[:, 0:1], commands[:, 2:3]
-    return (v_x - YAW_WHEEL_GAIN * omega * WHEEL_Y) / rc.WHEEL_RADIUS
+    gain = YAW_WHEEL_GAIN + (1.0 - YAW_WHEEL_GAIN) * turn_gait_fraction(commands)
+    return (v_x - gain * omega * WHEEL_Y) / rc.WHEEL_RADIUS
 
 
 def advance_phase(phase: np.ndarray | float) -> np.ndarray | float:
@@ -111,12 +134,16 @@ def phase_features(phase: np.ndarray) -> np.ndarray:
     return np.stack([np.sin(angle), np.cos(angle)], axis=-1)
 
 
-def lateral_gait(commands: np.ndarray, phase: np.ndarray) -> np.ndarray:
-    """(n, 3) commands and (n,) gait phases -> (n, 12) leg offsets of the lateral trot."""
-    v_y = commands[:, 1:2]
-    sweep = np.clip(GAIT_HAA_GAIN * v_y * GAIT_PERIOD_S / (4 * LEG_LENGTH), -GAIT_MAX_HAA,
-                    GAIT_MAX_HAA)
-    lift = GAIT_LIFT * np.clip(np.abs(v_y) / GAIT_FULL_SPEED, 0.0, 1.0)
+def trot_gait(commands: np.ndarray, phase: np.ndarray) -> np.ndarray:
+    """(n, 3) commands and (n,) gait phases -> (n, 12) leg offsets of the trot that steps
+    sideways and turns (see GAIT_PERIOD_S and TURN_GAIT_START)."""
+    v_y, stepping_turn = commands[:, 1:2], turn_gait_fraction(commands)
+    # (n, 4) sideways speed of each hip, of the turn only where it is stepped
+    hip_speed = v_y + stepping_turn * commands[:, 2:3] * WHEEL_X
+    sweep = np.clip(GAIT_HAA_GAIN * hip_speed * GAIT_PERIOD_S / (4 * LEG_LENGTH),
+                    -GAIT_MAX_HAA, GAIT_MAX_HAA)
+    lifted = np.maximum(np.clip(np.abs(v_y) / GAIT_FULL_SPEED, 0.0, 1.0), stepping_turn)
+    lift = GAIT_LIFT * lifted
     leg_phase = (np.asarray(phase, float)[:, None] - _PAIR_OFFSET) % 1.0  # (n, 4)
     swing = leg_phase < 0.5
     progress = np.where(swing, leg_phase, leg_phase - 0.5) / 0.5
@@ -130,12 +157,13 @@ def lateral_gait(commands: np.ndarray, phase: np.ndarray) -> np.ndarray:
 
 def leg_feedforward(commands: np.ndarray, phase: np.ndarray) -> np.ndarray:
     """(n, 3) commands and (n,) gait phases -> (n, 12) leg posture: the default, hips biased
-    against the wheels' sideways scrub while turning (see SCRUB_HAA_BIAS), and the lateral
-    trot (see GAIT_PERIOD_S)."""
+    against the wheels' sideways scrub while turning on the wheels (see SCRUB_HAA_BIAS), and
+    the trot (see GAIT_PERIOD_S)."""
     legs = np.tile(rc.DEFAULT_LEG_POSITIONS, (len(commands), 1))
     turning = np.clip(commands[:, 2:3] / SCRUB_FULL_RATE, -1.0, 1.0)
-    legs[:, _HAA] += SCRUB_HAA_BIAS * turning * _FRONT_SIGN
-    return legs + lateral_gait(commands, phase)
+    scrubbing = 1.0 - turn_gait_fraction(commands)
+    legs[:, _HAA] += SCRUB_HAA_BIAS * turning * scrubbing * _FRONT_SIGN
+    return legs + trot_gait(commands, phase)
 
 
 def actions_to_targets(actions: np.ndarray, commands: np.ndarray, phase: np.ndarray
@@ -165,16 +193,20 @@ def layout_signature() -> dict:
             "teacher_terms": [list(t) for t in TEACHER_TERMS],
             "num_actions": NUM_ACTIONS, "leg_action_scale": LEG_ACTION_SCALE,
             "wheel_action_scale": WHEEL_ACTION_SCALE,
-            "wheel_feedforward": {"model": "skid-steer (v_x - gain omega_z y) / r",
+            "wheel_feedforward": {"model": "(v_x - gain omega_z y) / r, gain from the "
+                                           "skid-steer value to 1 as the turning trot fades in",
                                   "wheel_y": WHEEL_Y.tolist(), "radius": rc.WHEEL_RADIUS,
                                   "gain": YAW_WHEEL_GAIN},
-            "leg_feedforward": {"model": "HAA bias x clip(omega_z / full_rate, -1, 1), "
-                                         "front +, hind -",
+            "leg_feedforward": {"model": "HAA bias x clip(omega_z / full_rate, -1, 1) x (1 - "
+                                         "turning trot), front +, hind -",
                                 "haa_bias": SCRUB_HAA_BIAS, "full_rate": SCRUB_FULL_RATE,
-                                "lateral_gait": {"period_s": GAIT_PERIOD_S, "lift": GAIT_LIFT,
-                                                 "haa_gain": GAIT_HAA_GAIN,
-                                                 "max_haa": GAIT_MAX_HAA,
-                                                 "full_speed": GAIT_FULL_SPEED}},
+                                "trot_gait": {"period_s": GAIT_PERIOD_S, "lift": GAIT_LIFT,
+                                              "haa_gain": GAIT_HAA_GAIN,
+                                              "max_haa": GAIT_MAX_HAA,
+                                              "full_speed": GAIT_FULL_SPEED,
+                                              "hip_x": WHEEL_X.tolist(),
+                                              "turn_start": TURN_GAIT_START,
+                                              "turn_full": TURN_GAIT_FULL}},
             "nominal_base_height": NOMINAL_BASE_HEIGHT,
             "default_leg_positions": rc.DEFAULT_LEG_POSITIONS.tolist(),
             "command_ranges": {k: list(v) for k, v in COMMAND_RANGES.items()},

@@ -54,33 +54,42 @@ def test_action_scaling_to_targets():
 
 
 def test_feedforward_rolls_and_turns_at_the_command():
-    # 1.4 m/s forward on 0.14 m wheels: 10 rad/s each, default posture. Turning left at
-    # 1 rad/s: the wheels 0.26 m left of the centre roll at -2.33 x 0.26 m/s (-4.327 rad/s),
-    # the right ones at +0.6058 m/s; the HAA joints lean by 0.3 rad (front +, hind -) from
-    # 0.5 rad/s on, by 0.15 rad at 0.25 rad/s, and the other way when turning right.
+    # 1.4 m/s forward on 0.14 m wheels: 10 rad/s each, default posture.
+    # 0.15 rad/s, below the stepping turn: skid-steer, the wheels 0.26 m left of the centre
+    # roll at -2.33 x 0.15 x 0.26 m/s (-0.6491 rad/s), the right ones at +0.6491; the HAA
+    # joints lean by 0.3 x 0.15 / 0.5 = 0.09 rad, front +, hind -; no gait.
+    # 1 rad/s, a stepping turn: kinematic differential (0.26 / 0.14 = 1.8571 rad/s), no
+    # lean; at phase 0 LF + RH start their swing with HAA -A of their own hip speed, RF + LH
+    # their stance with +A: the hips 0.30 m ahead move sideways at +0.3 m/s, the hind ones
+    # at -0.3, A = 3 x 0.3 x 0.3 / (4 x 0.45891) = 0.1471 rad.
+    # -0.35 rad/s, half stepped: gain 2.33 - 1.33 / 2 = 1.665 (left +1.0822 rad/s), half the
+    # lean of -0.21 (-0.105 front), and a sweep of half the turn, A = -0.0257 at the front.
     legs, wheels = layout.actions_to_targets(np.zeros((4, 16)), np.array(
-        [[1.4, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.25], [0.0, 0.0, -0.5]]), np.zeros(4))
+        [[1.4, 0.0, 0.0], [0.0, 0.0, 0.15], [0.0, 0.0, 1.0], [0.0, 0.0, -0.35]]), np.zeros(4))
     assert wheels[0] == pytest.approx([10.0] * 4)
     assert legs[0] == pytest.approx(rc.DEFAULT_LEG_POSITIONS)
     left = np.array([leg[0] == "L" for leg in rc.LEGS])
-    assert wheels[1][left] == pytest.approx([-0.6058 / 0.14] * 2)
-    assert wheels[1][~left] == pytest.approx([0.6058 / 0.14] * 2)
-    haa = [rc.LEG_JOINTS.index(f"{leg}_HAA") for leg in rc.LEGS]
-    lean = np.array([0.3 if leg[1] == "F" else -0.3 for leg in rc.LEGS])
-    assert legs[1][haa] - rc.DEFAULT_LEG_POSITIONS[haa] == pytest.approx(lean)
-    assert legs[2][haa] - rc.DEFAULT_LEG_POSITIONS[haa] == pytest.approx(lean / 2)
-    assert legs[3][haa] - rc.DEFAULT_LEG_POSITIONS[haa] == pytest.approx(-lean)
+    for row, left_speed in ((1, -0.6491), (2, -1.8571), (3, 1.0822)):
+        assert wheels[row][left] == pytest.approx([left_speed] * 2, abs=1e-4)
+        assert wheels[row][~left] == pytest.approx([-left_speed] * 2, abs=1e-4)
+    haa = [rc.LEG_JOINTS.index(f"{leg}_HAA") for leg in rc.LEGS]  # LF, RF, LH, RH
+    offsets = legs - rc.DEFAULT_LEG_POSITIONS
+    assert offsets[1][haa] == pytest.approx([0.09, 0.09, -0.09, -0.09])
+    assert offsets[2][haa] == pytest.approx([-0.1471, 0.1471, -0.1471, 0.1471], abs=1e-4)
+    assert offsets[3][haa] == pytest.approx([-0.105 + 0.0257, -0.105 - 0.0257,
+                                             0.105 + 0.0257, 0.105 - 0.0257], abs=1e-4)
     other = np.setdiff1d(np.arange(12), haa)
-    assert legs[1][other] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[other])
+    assert offsets[1][other] == pytest.approx(np.zeros(8))  # not lifted below 0.2 rad/s
 
 
-def test_lateral_gait_by_hand():
+def test_trot_gait_by_hand():
     # v_y = 0.6 m/s: HAA sweep A = 3 x 0.6 x 0.3 / (4 x 0.459) = 0.294 rad, full lift 0.25.
     # At phase 0.125 the pair LF + RH is a quarter into its swing: HAA -A (1 - 2 x 0.25) =
     # -0.147, shortened by 0.25 sin(pi / 4) = 0.177 rad of HFE (front +, hind -) and twice
     # that of KFE; RF + LH are a quarter into their stance: HAA +0.147, not lifted.
-    offsets = layout.lateral_gait(np.array([[0.0, 0.6, 0.0], [0.0, 1.2, 0.0], [0.0, 0.1, 0.0],
-                                            [1.0, 0.0, 0.5]]), np.array([0.125, 0.0, 0.25, 0.3]))
+    offsets = layout.trot_gait(np.array([[0.0, 0.6, 0.0], [0.0, 1.2, 0.0], [0.0, 0.1, 0.0],
+                                         [1.0, 0.0, 0.15], [0.0, 0.0, 1.0]]),
+                               np.array([0.125, 0.0, 0.25, 0.3, 0.125]))
     j = {name: i for i, name in enumerate(rc.LEG_JOINTS)}
     lf = [offsets[0, j[f"LF_{x}"]] for x in ("HAA", "HFE", "KFE")]
     rh = [offsets[0, j[f"RH_{x}"]] for x in ("HAA", "HFE", "KFE")]
@@ -91,7 +100,14 @@ def test_lateral_gait_by_hand():
     assert offsets[1, j["LF_HAA"]] == pytest.approx(-0.35)  # 0.588 clipped at 0.35
     # v_y = 0.1: half the lift, mid-swing (phase 0.25): 0.125 rad of HFE
     assert offsets[2, j["LF_HFE"]] == pytest.approx(0.125)
-    assert not offsets[3].any()  # no v_y, no gait
+    assert not offsets[3].any()  # no v_y, a turn slow enough to roll: no gait
+    # Turning at 1 rad/s, a quarter into the swing of LF + RH: full lift, and each hip sweeps
+    # by its own speed, +0.3 m/s at the front and -0.3 at the back (A = 0.1471): LF -A / 2,
+    # RH +A / 2, the stance legs RF +A / 2, LH -A / 2.
+    turn = [offsets[4, j[f"{leg}_HAA"]] for leg in rc.LEGS]
+    assert turn == pytest.approx([-0.0735, 0.0735, -0.0735, 0.0735], abs=1e-4)
+    assert offsets[4, j["LF_HFE"]] == pytest.approx(0.1768, abs=1e-4)
+    assert offsets[4, j["RF_HFE"]] == 0.0
     assert layout.advance_phase(0.9) == pytest.approx((0.9 + 0.02 / 0.3) % 1.0)
 
 
@@ -129,14 +145,15 @@ def test_zero_actions_drive_forward_on_the_prior(env):
 
 
 def test_zero_actions_turn_both_ways_on_the_prior(env):
-    # At mu 0.7 the feed-forward alone turns in place the commanded way at about half the
-    # command, and the scrub bias of the hips keeps the base above 0.38 m for 3 s, payload and
-    # gains randomized (without the bias it sank below 0.33 m and fell within 2.4-3.1 s).
+    # At mu 0.7 the stepping turn alone turns in place the commanded way at about the
+    # command, payload and gains randomized: 0.71-0.89 rad/s for +1 and -0.59..-1.26 for -1
+    # over seconds 1-3 (ninth sitting), where rolling on the skid-steer prior turned at about
+    # half of it. The base stays above 0.47 m (target 0.55 m).
     commands = np.tile([0.0, 0.0, 1.0], (8, 1))
     commands[4:, 2] = -1.0
     rate, lowest = _zero_action_rates(env, commands, 0.7, "omega", 2)
-    assert np.all(rate[:4] > 0.35) and np.all(rate[4:] < -0.35)
-    assert lowest > 0.38
+    assert np.all(rate[:4] > 0.5) and np.all(rate[4:] < -0.5), rate
+    assert lowest > 0.42
 
 
 def test_sampled_turn_rates_are_capped_by_the_centripetal_acceleration():

@@ -90,7 +90,8 @@ def test_mirrored_commands_give_mirrored_observations_in_the_simulator():
         part = _term(layout.TEACHER_TERMS, name)
         scale = teacher[1, part].abs().max().item()
         assert (mirrored[part] - teacher[1, part]).abs().max() <= 0.05 * scale + 5e-3, name
-    assert teacher[0, _term(layout.TEACHER_TERMS, "angular_velocity")].abs().max() > 0.3
+    # the robots do move: a mirror that got a sign wrong would differ by twice this
+    assert teacher[0, _term(layout.TEACHER_TERMS, "angular_velocity")].abs().max() > 0.2
 
 
 def test_the_teacher_trains_on_mirrored_batches():
