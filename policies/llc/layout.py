@@ -50,7 +50,7 @@ GAIT_LIFT = 0.25  # rad of HFE (twice that of KFE) at mid-swing
 GAIT_HAA_GAIN = 3.0
 GAIT_MAX_HAA = 0.35  # rad; the HAA range is +-0.6
 GAIT_FULL_SPEED = 0.2  # m/s of |v_y| for the full lift
-# Stepping turns (docs/llc.md, "Turning gait", ninth sitting). Rolling, the robot turns only by
+# Stepping turns (docs/llc.md, "Turning trot", ninth sitting). Rolling, the robot turns only by
 # scrubbing its wheels sideways, and every teacher learned to cancel most of the skid-steer
 # prior instead (residuals of -3.4..-5.3 rad/s against the +-4.3 differential, hips against
 # the scrub bias) because scrubbing toppled robots. The same trot carries turning: a hip at
