@@ -2,6 +2,7 @@
 
 import json
 import logging
+import math
 import sys
 from pathlib import Path
 from typing import Annotated, NoReturn
@@ -30,10 +31,22 @@ def fail(message: str, code: int = 1) -> NoReturn:
     raise typer.Exit(code)
 
 
+def _finite_or_null(value):
+    """A figure that could not be measured (NaN, e.g. a COT without motion) becomes null:
+    strict JSON has no NaN, and Python's json.dumps would write it anyway."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _finite_or_null(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_finite_or_null(v) for v in value]
+    return value
+
+
 def emit(result: dict, as_json: bool) -> None:
     """Print a result: one JSON object, or aligned key: value lines for people."""
     if as_json:
-        sys.stdout.write(json.dumps(result) + "\n")
+        sys.stdout.write(json.dumps(_finite_or_null(result), allow_nan=False) + "\n")
         return
     width = max((len(k) for k in result), default=0)
     for key, value in result.items():
