@@ -3,7 +3,8 @@
 Runs the policy in the training environment (noisy student observations, domain
 randomization) on a terrain generated with a seed never used in training:
 - flat tracking over a command grid (v_x -1..2.5, v_y -0.6..0.6, omega_z -1..1), 10 s each;
-- yaw tracking in both directions; COT and wheel contact at 1.5 m/s on flat ground;
+- yaw tracking in both directions; COT and wheel contact at 1.5 m/s on flat ground, and the
+  COT that the robots' randomized wheel friction alone costs at the speeds they drove;
 - fall rate: 20 s episodes with one random command each, drawn from the full training
   distribution, on tiles of every type, levels 0-4, with the training pushes;
 - max step up / down and max slope down (and up) at 1 m/s: the highest tile level crossed
@@ -75,6 +76,15 @@ def _tracking(log: dict, commands: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return lin, yaw
 
 
+def wheel_friction_cot(speed: np.ndarray, c1: np.ndarray, c2: np.ndarray, mass: float
+                       ) -> np.ndarray:
+    """The COT that the wheels' joint friction alone costs a robot rolling at `speed` (m/s)
+    without slip: four wheels at omega = v / r, each dissipating (C1 omega + C2) omega, over
+    m g v. No policy can drive below it; `cot_flat_1p5mps` is measured on it."""
+    omega = speed / rc.WHEEL_RADIUS
+    return 4 * (c1 * omega + c2) * omega / (mass * metrics.GRAVITY * speed)
+
+
 def _max_crossed(env, policy, kind: str, seconds: float, per_level: int) -> float:
     levels = np.repeat(np.arange(LEVELS), per_level)[: env.num_envs]
     types = np.full(len(levels), TYPES.index(kind))
@@ -130,6 +140,11 @@ def run_llc_bench(controller: str = "llc", quick: bool = False) -> dict:
     moving = speed > metrics.MIN_SPEED
     cot = cruise["power"][moving] / (env.index.mass * metrics.GRAVITY * speed[moving])
     result["cot_flat_1p5mps"] = round(float(cot.mean()), 4) if moving.any() else None
+    # the share of it that the randomized wheel friction (C1, C2 of each robot) takes anyway
+    wheel = env.actuators.c1[:, -1], env.actuators.c2[:, -1]
+    floor = wheel_friction_cot(speed, wheel[0][None], wheel[1][None], env.index.mass)
+    result["cot_wheel_friction_floor"] = (round(float(floor[moving].mean()), 4)
+                                          if moving.any() else None)
     result["mean_speed_flat_1p5mps"] = round(float(speed[int(1 / rc.LLC_DT):].mean()), 3)
     result["wheel_contact_ratio_flat"] = round(float(cruise["contact"].mean()), 3)
 

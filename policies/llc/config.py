@@ -21,6 +21,12 @@ class RewardScales:
     orientation: float = -1.0
     base_height: float = -2.0
     torque: float = 1e-5
+    # Per W of positive mechanical power (reward/mechanical_power), not in the paper's list.
+    # The ninth teacher spent 125 W at 1.5 m/s on flat ground (COT 0.19), about 60 W of it in
+    # the randomized wheel friction and ~40 W in hind wheels pushing against braking front
+    # ones. A fresh teacher with 1e-3 (tenth sitting, docs/llc.md) spent 79 W there after 150
+    # iterations but 146 W after 720, and its student lost the yaw target: off by default.
+    mechanical_power: float = 0.0
     joint_motion: float = 5e-5
     action_smoothness: float = 0.1
     joint_constraint: float = 1.0

@@ -132,7 +132,7 @@ class LLCEnv(VecEnv):
             self.qfrc_applied[:, idx.dof_adr] = self.actuators.friction_torques(qd)
             self.batch.step(nstep=1)
             tau_sq += np.sum(tau**2, axis=1) / self.substeps
-            self.positive_power += np.clip(tau * qd, 0, None).sum(1) / self.substeps
+            self.positive_power -= rewards.mechanical_power(tau, qd) / self.substeps
         self.leg_targets_2, self.leg_targets_1 = self.leg_targets_1, self.leg_targets
         self.leg_targets, self.wheel_targets = new_legs, new_wheels
         self.episode_length_buf += 1
@@ -189,6 +189,7 @@ class LLCEnv(VecEnv):
             "orientation": rewards.orientation(s["rot"][:, 2, 2]),
             "base_height": rewards.base_height(s["height"]),
             "torque": -tau_sq,
+            "mechanical_power": -self.positive_power,
             "joint_motion": rewards.joint_motion(qd_legs, (qd_legs - self.qd_legs_prev)
                                                  / rc.LLC_DT),
             "action_smoothness": rewards.action_smoothness(self.leg_targets, self.leg_targets_1,

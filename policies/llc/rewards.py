@@ -7,6 +7,8 @@ Terms keep the paper's sign convention (penalties are negative or are weighted n
 
 import numpy as np
 
+from sim import metrics
+
 BASE_HEIGHT_TARGET = 0.55  # m
 BASE_HEIGHT_TOLERANCE = 0.05  # m
 
@@ -49,6 +51,13 @@ def base_height(h_base: np.ndarray) -> np.ndarray:
 def torque(tau: np.ndarray) -> np.ndarray:
     # Penalize squared joint torques of all 16 joints (tau ~ electric current).
     return -np.sum(tau**2, axis=1)
+
+
+def mechanical_power(tau: np.ndarray, qd: np.ndarray) -> np.ndarray:
+    # Penalize positive mechanical power, the numerator of COT_mech (W, all 16 joints): the
+    # paper's LLC is said to minimize it, and without it the teachers drove on flat ground
+    # with the hind wheels pushing against braking front ones.
+    return -metrics.positive_power(tau, qd)
 
 
 def joint_motion(qd_legs: np.ndarray, qdd_legs: np.ndarray) -> np.ndarray:

@@ -38,6 +38,8 @@ class TeacherTrainConfig:
     hidden_dims: tuple[int, ...] = (512, 256, 128)
     init_std: float = 0.3
     learning_rate: float = 1e-3
+    # the paper's table has 4; the committed teacher was trained with 5 (a fresh run with 4
+    # and the power term, tenth sitting, iterated at 9.4 s instead of 10.4 s)
     num_learning_epochs: int = 5
     num_mini_batches: int = 4
     gamma: float = 0.99

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from bench.llc import _grid, _tracking
+from bench.llc import _grid, _tracking, wheel_friction_cot
 from sim.robot import constants as rc
 
 
@@ -25,3 +25,13 @@ def test_tracking_errors_of_constant_velocities():
     lin, yaw = _tracking({"v": v, "omega": omega}, np.array([[1.0, 0.0, 1.0], [0.0, 0.6, 0.0]]))
     assert lin == pytest.approx([0.2, 0.3])
     assert yaw == pytest.approx([0.5, 0.0])
+
+
+def test_wheel_friction_floor_of_the_cot():
+    # 1.4 m/s on 0.14 m wheels is 10 rad/s; C1 = 0.1 Nms/rad, C2 = 0.3 Nm dissipate
+    # (1.0 + 0.3) Nm x 10 rad/s = 13 W per wheel, 52 W in all; 50 kg: 52 / (50 g 1.4)
+    floor = wheel_friction_cot(np.array([1.4]), np.array([0.1]), np.array([0.3]), 50.0)
+    assert rc.WHEEL_RADIUS == 0.14
+    assert floor[0] == pytest.approx(52.0 / (50.0 * 9.81 * 1.4))
+    # frictionless joints roll for free
+    assert wheel_friction_cot(np.array([1.4]), np.zeros(1), np.zeros(1), 50.0)[0] == 0.0

@@ -1,12 +1,14 @@
 """The LLC training environment: contract, shapes, scaling, terrain, curriculum."""
 
+from dataclasses import asdict
+
 import mujoco
 import numpy as np
 import pytest
 import torch
 
 from policies.llc import layout
-from policies.llc.config import LLCEnvConfig
+from policies.llc.config import LLCEnvConfig, RewardScales
 from policies.llc.curriculum import CurriculumConfig, TerrainCurriculum
 from policies.llc.env import LLCEnv, build_training_model, sample_commands
 from policies.llc.terrain import LEVELS, TILE, TYPES, Terrain, level_parameter
@@ -29,6 +31,18 @@ def test_reset_and_step_shapes_without_nan(env):
     assert not torch.isnan(obs["teacher"]).any() and not torch.isnan(obs["student"]).any()
     assert "time_outs" in extras and "/reward/survival" in extras["log"]
     assert env.max_episode_length == 500  # 10 s at 50 Hz
+
+
+def test_every_reward_term_is_logged_and_power_is_what_the_bench_counts():
+    # the power term is off by default (docs/llc.md, tenth sitting): switched on here
+    scales = RewardScales(mechanical_power=1e-3)
+    env = LLCEnv(LLCEnvConfig(num_envs=2, num_threads=1, rewards=scales))
+    _, _, _, extras = env.step(torch.zeros(2, layout.NUM_ACTIONS))
+    assert {f"/reward/{name}" for name in asdict(scales)} <= set(extras["log"])
+    # it is the positive mechanical power that the COT of `bench llc` divides
+    assert env.positive_power.min() > 0.0
+    assert extras["log"]["/reward/mechanical_power"] == pytest.approx(
+        -1e-3 * env.positive_power.mean())
 
 
 def test_standing_on_flat_ground_observes_gravity_and_flat_heights(env):

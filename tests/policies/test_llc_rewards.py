@@ -45,6 +45,14 @@ def test_regularization_terms():
     assert rewards.action_smoothness(t0, t1, t2)[0] == pytest.approx(-(0.01 + 0.01))
 
 
+def test_mechanical_power_counts_only_positive_joint_power():
+    # a wheel driving (4 Nm at 11 rad/s = 44 W), one braking (-1.7 Nm at 11 rad/s) and a leg
+    # joint pushed back (3 Nm at -2 rad/s): only the 44 W are spent, the rest is not recovered
+    tau, qd = np.array([[4.0, -1.7, 3.0]]), np.array([[11.0, 11.0, -2.0]])
+    assert rewards.mechanical_power(tau, qd)[0] == pytest.approx(-44.0)
+    assert rewards.mechanical_power(np.zeros((2, 3)), qd.repeat(2, 0)).tolist() == [0.0, 0.0]
+
+
 def test_knee_constraint_only_past_the_threshold():
     thresholds = np.array([-0.2, 0.2])  # a front knee (bends negative), a hind knee
     bent = rewards.joint_constraint(np.array([[-1.4, 1.4]]), thresholds)
