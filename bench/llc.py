@@ -80,7 +80,7 @@ def wheel_friction_cot(speed: np.ndarray, c1: np.ndarray, c2: np.ndarray, mass: 
                        ) -> np.ndarray:
     """The COT that the wheels' joint friction alone costs a robot rolling at `speed` (m/s)
     without slip: four wheels at omega = v / r, each dissipating (C1 omega + C2) omega, over
-    m g v. No policy can drive below it; `cot_flat_1p5mps` is measured on it."""
+    m g v. `cot_flat_1p5mps` includes it: no policy drives below it."""
     omega = speed / rc.WHEEL_RADIUS
     return 4 * (c1 * omega + c2) * omega / (mass * metrics.GRAVITY * speed)
 
