@@ -6,7 +6,8 @@ randomization) on a terrain generated with a seed never used in training:
 - yaw tracking in both directions; COT and wheel contact at 1.5 m/s on flat ground, and the
   COT that the robots' randomized wheel friction alone costs at the speeds they drove;
 - fall rate: 20 s episodes with one random command each, drawn from the full training
-  distribution, on tiles of every type, levels 0-4, with the training pushes;
+  distribution, on tiles of every type, levels 0-4, with the training pushes (and the
+  falls and episodes of each terrain type);
 - max step up / down and max slope down (and up) at 1 m/s: the highest tile level crossed
   by >= half of the robots (start 1.5 m from the edge; success = 2.5 m travelled without a fall);
 - student-teacher gap (flat tracking, student minus teacher) and inference time.
@@ -85,6 +86,12 @@ def wheel_friction_cot(speed: np.ndarray, c1: np.ndarray, c2: np.ndarray, mass: 
     return 4 * (c1 * omega + c2) * omega / (mass * metrics.GRAVITY * speed)
 
 
+def falls_by_terrain(types: np.ndarray, fell: np.ndarray) -> dict[str, list[int]]:
+    """[falls, episodes] per terrain type (`TYPES` indices in `types`), for the types drawn."""
+    return {name: [int(fell[types == i].sum()), int((types == i).sum())]
+            for i, name in enumerate(TYPES) if (types == i).any()}
+
+
 def _max_crossed(env, policy, kind: str, seconds: float, per_level: int) -> float:
     levels = np.repeat(np.arange(LEVELS), per_level)[: env.num_envs]
     types = np.full(len(levels), TYPES.index(kind))
@@ -159,6 +166,7 @@ def run_llc_bench(controller: str = "llc", quick: bool = False) -> dict:
     fell = mixed["fell_at"][:episodes] < mixed["steps"]
     result["fall_rate"] = round(float(fell.mean()), 3)
     result["fall_rate_episodes"] = episodes
+    result["falls_by_terrain"] = falls_by_terrain(mixed_types[:episodes], fell)
 
     per_level = max(1, n // LEVELS)
     result["max_step_up_m"] = round(_max_crossed(env, policy, "step_up", 6.0, per_level), 3)

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from bench.llc import _grid, _tracking, wheel_friction_cot
+from bench.llc import _grid, _tracking, falls_by_terrain, wheel_friction_cot
+from policies.llc.terrain import TYPES
 from sim.robot import constants as rc
 
 
@@ -35,3 +36,11 @@ def test_wheel_friction_floor_of_the_cot():
     assert floor[0] == pytest.approx(52.0 / (50.0 * 9.81 * 1.4))
     # frictionless joints roll for free
     assert wheel_friction_cot(np.array([1.4]), np.zeros(1), np.zeros(1), 50.0)[0] == 0.0
+
+
+def test_falls_are_counted_per_terrain_type_drawn():
+    # five episodes: two on flat (one fell), three on stairs_up (two fell); no other type drawn
+    types = np.array([TYPES.index("flat"), TYPES.index("stairs_up"), TYPES.index("flat"),
+                      TYPES.index("stairs_up"), TYPES.index("stairs_up")])
+    fell = np.array([False, True, True, True, False])
+    assert falls_by_terrain(types, fell) == {"flat": [1, 2], "stairs_up": [2, 3]}
