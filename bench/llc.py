@@ -3,21 +3,29 @@
 Runs the policy in the training environment (noisy student observations, domain
 randomization) on a terrain generated with a seed never used in training:
 - flat tracking over a command grid (v_x -1..2.5, v_y -0.6..0.6, omega_z -1..1), 10 s each;
-- yaw tracking in both directions; COT and wheel contact at 1.5 m/s on flat ground, and the
-  COT that the robots' randomized wheel friction alone costs at the speeds they drove;
+- yaw tracking in both directions; COT and wheel contact at 1.5 m/s on flat ground, the
+  COT that the robots' randomized wheel friction alone costs at the speeds they drove, and
+  the power that driving wheels push into braking ones there;
 - fall rate: 20 s episodes with one random command each, drawn from the full training
-  distribution, on tiles of every type, levels 0-4, with the training pushes (and the
-  falls and episodes of each terrain type);
-- max step up / down and max slope down (and up) at 1 m/s: the highest tile level crossed
-  by >= half of the robots (start 1.5 m from the edge; success = 2.5 m travelled without a fall);
-- student-teacher gap (flat tracking, student minus teacher) and inference time.
+  distribution, on tiles of every type, levels 0-4, with the training pushes (with its
+  95 % interval, and the falls and episodes of each terrain type);
+- max step up / down, max slope down (and up) and max stair riser at 1 m/s: the highest tile
+  level crossed by >= half of the robots (start 1.5 m from the edge; success = 2.5 m travelled
+  without a fall), on success rates fitted non-increasing in the level, so that one level
+  that a few robots fail does not hide the harder ones they cross; the counts per level too;
+- student-teacher gap (flat tracking, student minus teacher, on the same robots) and
+  inference time.
+Every rollout draws its robots from its own seed, so that any two policies benched with the
+same `seed` meet the same robots, commands and terrain.
 """
 
 import time
+from pathlib import Path
 
 import numpy as np
 import torch
 
+from policies.checkpoints import CHECKPOINT_DIR
 from policies.llc.config import LLCEnvConfig
 from policies.llc.env import LLCEnv
 from policies.llc.policy import LLCPolicy
@@ -33,19 +41,26 @@ def _grid() -> np.ndarray:
     return np.array([(a, b, c) for a in vx for b in vy for c in wz])
 
 
-def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, commands) -> dict:
+def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, commands,
+            seed: list[int]) -> dict:
     """Run every robot once on its tile; logs are cut at each robot's first fall.
+
+    Each rollout draws its robots from its own `seed`: until the twelfth sitting they came
+    from where the previous rollout had left the generator, which depends on the policy (a
+    robot that falls or leaves the terrain is reset with new draws), so two policies met
+    other robots from the second rollout on (the same teacher's flat tracking read 0.293 and
+    0.315 in two student benches).
 
     Only terminations are falls: the episode limit is lifted for the rollout, and a robot
     that leaves the terrain (a time-out) stops being followed without counting as a fall."""
     n, steps = env.num_envs, int(seconds / rc.LLC_DT)
     env.max_episode_length = max(env.max_episode_length, steps + 1)
-    env.evaluate(types, levels, commands)
+    env.evaluate(types, levels, commands, seed)
     policy.reset()
     a = env.index.base_qpos_adr
     start = env.qpos[:, a:a + 2].copy()
-    v, omega, power, contact = (np.zeros((steps, n, 3)), np.zeros((steps, n, 3)),
-                                np.zeros((steps, n)), np.zeros((steps, n, 4)))
+    v, omega, contact = np.zeros((steps, n, 3)), np.zeros((steps, n, 3)), np.zeros((steps, n, 4))
+    power, circulation = np.zeros((steps, n)), np.zeros((steps, n))
     fell_at = np.full(n, steps)
     left = np.zeros(n, dtype=bool)  # left the terrain: followed no further
     travelled = np.zeros(n)
@@ -55,6 +70,7 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
         obs, _, done, extras = env.step(torch.as_tensor(actions, dtype=torch.float32))
         s = env._state()
         v[k], omega[k], power[k] = s["v"], s["omega"], env.positive_power
+        circulation[k] = env.wheel_circulation
         contact[k] = s["wheel_contact"]
         alive = (fell_at == steps) & ~left
         left |= alive & extras["time_outs"].numpy()
@@ -63,8 +79,8 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
             fell_at[newly] = k
             on = alive & ~newly & ~left
             travelled[on] = np.linalg.norm(env.qpos[on, a:a + 2] - start[on], axis=1)
-    return {"v": v, "omega": omega, "power": power, "contact": contact, "fell_at": fell_at,
-            "travelled": travelled, "steps": steps}
+    return {"v": v, "omega": omega, "power": power, "circulation": circulation,
+            "contact": contact, "fell_at": fell_at, "travelled": travelled, "steps": steps}
 
 
 def _tracking(log: dict, commands: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -86,41 +102,71 @@ def wheel_friction_cot(speed: np.ndarray, c1: np.ndarray, c2: np.ndarray, mass: 
     return 4 * (c1 * omega + c2) * omega / (mass * metrics.GRAVITY * speed)
 
 
+def wilson_interval(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """95 % (Wilson score) interval of a rate of k in n: with 100 episodes, 7 falls say a fall
+    rate between 3 % and 14 %."""
+    p, z2 = k / n, z * z
+    center = (p + z2 / (2 * n)) / (1 + z2 / n)
+    half = z / (1 + z2 / n) * np.sqrt(p * (1 - p) / n + z2 / (4 * n * n))
+    return max(0.0, center - half), min(1.0, center + half)
+
+
 def falls_by_terrain(types: np.ndarray, fell: np.ndarray) -> dict[str, list[int]]:
     """[falls, episodes] per terrain type (`TYPES` indices in `types`), for the types drawn."""
     return {name: [int(fell[types == i].sum()), int((types == i).sum())]
             for i, name in enumerate(TYPES) if (types == i).any()}
 
 
-def _max_crossed(env, policy, kind: str, seconds: float, per_level: int) -> float:
-    levels = np.repeat(np.arange(LEVELS), per_level)[: env.num_envs]
-    types = np.full(len(levels), TYPES.index(kind))
+def monotone_success(crossed: np.ndarray, robots: np.ndarray) -> np.ndarray:
+    """Success rates per level, fitted non-increasing in the level (pool-adjacent-violators,
+    weighted by the robots per level): a higher step is never easier, so a level that falls
+    below its harder neighbours is the noise of a few robots and is pooled with them."""
+    blocks = []  # [successes, robots, levels pooled]
+    for c, r in zip(crossed.astype(float), robots.astype(float), strict=True):
+        blocks.append([c, r, 1])
+        while len(blocks) > 1 and blocks[-2][0] / blocks[-2][1] < blocks[-1][0] / blocks[-1][1]:
+            c2, r2, k2 = blocks.pop()
+            blocks[-1] = [blocks[-1][0] + c2, blocks[-1][1] + r2, blocks[-1][2] + k2]
+    return np.concatenate([np.full(k, c / r) for c, r, k in blocks])
+
+
+def highest_level_crossed(crossed: np.ndarray, robots: np.ndarray) -> int:
+    """The highest level whose fitted success rate is at least one half; -1 if none is."""
+    return int(np.flatnonzero(monotone_success(crossed, robots) >= 0.5).max(initial=-1))
+
+
+def _max_crossed(env, policy, kind: str, seconds: float, per_level: int, seed: list[int]
+                 ) -> tuple[float, list[int]]:
+    """The hardest level of `kind` crossed at 1 m/s (its parameter: m or deg), and the robots
+    that crossed each level."""
     n = env.num_envs
-    types = np.resize(types, n)
-    levels = np.resize(levels, n)
-    log = rollout(env, policy, seconds, types, levels, np.tile([1.0, 0.0, 0.0], (n, 1)))
+    levels = np.resize(np.repeat(np.arange(LEVELS), per_level), n)
+    types = np.full(n, TYPES.index(kind))
+    log = rollout(env, policy, seconds, types, levels, np.tile([1.0, 0.0, 0.0], (n, 1)), seed)
     ok = (log["fell_at"] == log["steps"]) & (log["travelled"] >= 2.5)
-    best = 0.0
-    for level in range(LEVELS):
-        if ok[levels == level].mean() >= 0.5:
-            best = level_parameter(kind, level)
-        else:
-            break
-    return best
+    crossed = np.bincount(levels, weights=ok, minlength=LEVELS).astype(int)
+    best = highest_level_crossed(crossed, np.bincount(levels, minlength=LEVELS))
+    return (level_parameter(kind, best) if best >= 0 else 0.0), crossed.tolist()
 
 
-def run_llc_bench(controller: str = "llc", quick: bool = False) -> dict:
+def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
+                  folder: Path | None = None) -> dict:
+    """The figures of the module docstring. `seed` draws the robots (payload, friction, gains,
+    latency), their observation noise and the mixed-terrain commands; figures that differ
+    between seeds by more than between two policies do not rank them. `folder` holds the
+    checkpoints, by default the committed ones (the student's gap is to the teacher beside it)."""
+    folder = folder or CHECKPOINT_DIR
     torch.set_num_threads(1)
     n = 45 if quick else 100
     # evaluated at the twin's 400 Hz, whatever rate the policy was trained at
-    env = LLCEnv(LLCEnvConfig(num_envs=n, terrain_seed=HELD_OUT_TERRAIN_SEED, seed=1,
+    env = LLCEnv(LLCEnvConfig(num_envs=n, terrain_seed=HELD_OUT_TERRAIN_SEED, seed=seed,
                               resample_probability=0.0, physics_dt=rc.PHYSICS_DT))
-    policy = LLCPolicy.load(controller, n)
+    policy = LLCPolicy.load(controller, n, folder)
     grid = _grid()
     commands = np.resize(grid, (n, 3))
     flat = np.zeros(n, int)
     seconds = 5.0 if quick else 10.0
-    log = rollout(env, policy, seconds, flat, flat, commands)
+    log = rollout(env, policy, seconds, flat, flat, commands, [seed, 0])
     lin, yaw = _tracking(log, commands)
     in_grid = np.arange(n) < len(grid)
     pos, neg = in_grid & (commands[:, 2] > 0), in_grid & (commands[:, 2] < 0)
@@ -142,7 +188,8 @@ def run_llc_bench(controller: str = "llc", quick: bool = False) -> dict:
                              "fell": bool(log["fell_at"][i] < log["steps"])}
                             for i in np.flatnonzero(in_grid)]}
 
-    cruise = rollout(env, policy, seconds, flat, flat, np.tile([1.5, 0.0, 0.0], (n, 1)))
+    cruise = rollout(env, policy, seconds, flat, flat, np.tile([1.5, 0.0, 0.0], (n, 1)),
+                     [seed, 1])
     speed = np.linalg.norm(metrics.lowpass(cruise["v"], 1 / rc.LLC_DT)[..., :2], axis=2)
     moving = speed > metrics.MIN_SPEED
     cot = cruise["power"][moving] / (env.index.mass * metrics.GRAVITY * speed[moving])
@@ -152,6 +199,11 @@ def run_llc_bench(controller: str = "llc", quick: bool = False) -> dict:
     floor = wheel_friction_cot(speed, wheel[0][None], wheel[1][None], env.index.mass)
     result["cot_wheel_friction_floor"] = (round(float(floor[moving].mean()), 4)
                                           if moving.any() else None)
+    # the wheels' fight inside it: power that driving wheels push into braking ones (W)
+    result["wheel_power_circulation_w"] = (round(float(cruise["circulation"][moving].mean()), 1)
+                                           if moving.any() else None)
+    result["positive_power_w"] = (round(float(cruise["power"][moving].mean()), 1)
+                                  if moving.any() else None)
     result["mean_speed_flat_1p5mps"] = round(float(speed[int(1 / rc.LLC_DT):].mean()), 3)
     result["wheel_contact_ratio_flat"] = round(float(cruise["contact"].mean()), 3)
 
@@ -162,33 +214,37 @@ def run_llc_bench(controller: str = "llc", quick: bool = False) -> dict:
     # commands from the full training distribution (the env starts its command curriculum
     # at half the ranges; until the fourth sitting the bench sampled those)
     env.command_scale = 1.0
-    mixed = rollout(env, policy, 10.0 if quick else 20.0, mixed_types, mixed_levels, None)
+    mixed = rollout(env, policy, 10.0 if quick else 20.0, mixed_types, mixed_levels, None,
+                    [seed, 2])
     fell = mixed["fell_at"][:episodes] < mixed["steps"]
     result["fall_rate"] = round(float(fell.mean()), 3)
     result["fall_rate_episodes"] = episodes
+    result["fall_rate_ci95"] = [round(x, 3) for x in wilson_interval(int(fell.sum()), episodes)]
     result["falls_by_terrain"] = falls_by_terrain(mixed_types[:episodes], fell)
 
     per_level = max(1, n // LEVELS)
-    result["max_step_up_m"] = round(_max_crossed(env, policy, "step_up", 6.0, per_level), 3)
-    result["max_step_down_m"] = round(_max_crossed(env, policy, "step_down", 6.0, per_level), 3)
-    # the issue's max_slope_deg is the descent (as since the first sitting); the climb beside it
-    result["max_slope_deg"] = round(_max_crossed(env, policy, "slope_down", 8.0, per_level), 1)
-    result["max_slope_up_deg"] = round(_max_crossed(env, policy, "slope_up", 8.0, per_level), 1)
-    result["max_stair_riser_m"] = round(_max_crossed(env, policy, "stairs_up", 8.0, per_level),
-                                        3)
+    result["crossed_per_level"] = {"robots_per_level": per_level}
+    for section, (key, kind, duration, digits) in enumerate((
+            ("max_step_up_m", "step_up", 6.0, 3), ("max_step_down_m", "step_down", 6.0, 3),
+            # the issue's max_slope_deg is the descent (since the first sitting); the climb too
+            ("max_slope_deg", "slope_down", 8.0, 1), ("max_slope_up_deg", "slope_up", 8.0, 1),
+            ("max_stair_riser_m", "stairs_up", 8.0, 3)), start=3):
+        best, crossed = _max_crossed(env, policy, kind, duration, per_level, [seed, section])
+        result[key] = round(best, digits)
+        result["crossed_per_level"][kind] = crossed
 
     if controller != "llc-teacher":
-        teacher = LLCPolicy.load("llc-teacher", n)
-        tlog = rollout(env, teacher, seconds, flat, flat, commands)
+        teacher = LLCPolicy.load("llc-teacher", n, folder)
+        tlog = rollout(env, teacher, seconds, flat, flat, commands, [seed, 0])  # the same robots
         tlin, _ = _tracking(tlog, commands)
         result["teacher_flat_tracking_error_mps"] = round(float(tlin[in_grid].mean()), 3)
         result["student_teacher_gap"] = round(float(lin[in_grid].mean() - tlin[in_grid].mean()),
                                               3)
-    single = LLCPolicy.load(controller, 1)
+    single = LLCPolicy.load(controller, 1, folder)
     obs = np.zeros((1, single.obs_dim))
     start = time.perf_counter()
     for _ in range(1000):
         single.act(obs)
     result["inference_ms"] = round((time.perf_counter() - start), 3)
-    result["terrain_seed"] = HELD_OUT_TERRAIN_SEED
+    result["terrain_seed"], result["robot_seed"] = HELD_OUT_TERRAIN_SEED, seed
     return result

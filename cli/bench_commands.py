@@ -1,5 +1,7 @@
 """`citynav bench ...`: benchmarks that print figures (never pass/fail tests)."""
 
+from pathlib import Path
+
 import typer
 
 from cli.common import JsonOption, MapsOption, QuickOption, emit, fail, maps_dir
@@ -42,12 +44,17 @@ def bench_localization(maps: MapsOption = None, quick: QuickOption = False,
 
 @bench_app.command("llc")
 def bench_llc(quick: QuickOption = False, as_json: JsonOption = False,
-              controller: str = typer.Option("llc", help="llc (student) or llc-teacher.")) -> None:
+              controller: str = typer.Option("llc", help="llc (student) or llc-teacher."),
+              seed: int = typer.Option(1, help="Seed of the robots' randomization, noise and "
+                                       "commands (the terrain stays the held-out one)."),
+              checkpoints: Path | None = typer.Option(
+                  None, "--checkpoints", help="Folder of llc_student.pt and llc_teacher.pt "
+                  "(default: the committed ones in policies/checkpoints).")) -> None:
     """Tracking, fall rate, step/slope limits, COT of the trained LLC on held-out terrain."""
     from bench.llc import run_llc_bench
     from policies.checkpoints import CheckpointError
 
     try:
-        emit(run_llc_bench(controller, quick=quick), as_json)
+        emit(run_llc_bench(controller, quick=quick, seed=seed, folder=checkpoints), as_json)
     except CheckpointError as err:
         fail(str(err))

@@ -45,6 +45,12 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
 def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: Hours = 2.0,
                 run_dir: RunDir = None, out: Out = None, fresh: Fresh = False,
                 teacher: Annotated[Path | None, typer.Option(help="Teacher checkpoint.")] = None,
+                learning_rate: Annotated[float | None, typer.Option(
+                    "--learning-rate", help="Adam's rate, also for a resumed run (default "
+                    "1e-3).")] = None,
+                learning_epochs: Annotated[int | None, typer.Option(
+                    "--learning-epochs", help="Passes over each rollout (default 1: one "
+                    "gradient step per iteration).")] = None,
                 as_json: JsonOption = False) -> None:
     """GRU student distilled from the teacher with DAgger on noisy observations."""
     from policies.llc.train import StudentTrainConfig, train_student, with_overrides
@@ -55,6 +61,10 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         changes["iterations"] = iterations
     if teacher is not None:
         changes["teacher_checkpoint"] = str(teacher)
+    if learning_rate is not None:
+        changes["learning_rate"] = learning_rate
+    if learning_epochs is not None:
+        changes["num_learning_epochs"] = learning_epochs
     if changes:
         cfg = replace(cfg, **changes)
     emit(train_student(cfg, run_dir or RUNS / "llc_student", out, resume=not fresh), as_json)

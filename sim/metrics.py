@@ -16,6 +16,15 @@ def positive_power(tau: np.ndarray, qd: np.ndarray) -> np.ndarray:
     return np.clip(tau * qd, 0.0, None).sum(axis=-1)
 
 
+def circulating_power(tau: np.ndarray, qd: np.ndarray) -> np.ndarray:
+    """(T,) power that some joints push and others absorb at the same time (W): the smaller of
+    sum [tau qdot]^+ and sum [tau qdot]^-. For the wheels it is the fight of hind wheels
+    driving against braking front ones, which flows through the ground and is lost; zero
+    while every wheel drives, or every wheel brakes."""
+    p = tau * qd
+    return np.minimum(np.clip(p, 0.0, None).sum(axis=-1), np.clip(-p, 0.0, None).sum(axis=-1))
+
+
 def cot_mech(tau: np.ndarray, qd: np.ndarray, v_xy: np.ndarray, mass: float,
              min_speed: float = MIN_SPEED) -> np.ndarray:
     """(T,) mechanical cost of transport sum_j [tau qdot]^+ / (m g |v_xy|); NaN while slow."""

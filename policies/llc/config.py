@@ -27,6 +27,10 @@ class RewardScales:
     # ones. A fresh teacher with 1e-3 (tenth sitting, docs/llc.md) spent 79 W there after 150
     # iterations but 146 W after 720, and its student lost the yaw target: off by default.
     mechanical_power: float = 0.0
+    # Per W of wheel power circulating from driving to braking wheels
+    # (reward/wheel_power_circulation): the part of the flat-ground COT that no other term
+    # costs. Not yet trained with: off by default.
+    wheel_power_circulation: float = 0.0
     joint_motion: float = 5e-5
     action_smoothness: float = 0.1
     joint_constraint: float = 1.0

@@ -103,6 +103,7 @@ class LLCEnv(VecEnv):
         self.qd_legs_prev = np.zeros((n, NUM_LEG))
         self.command_scale = c.command_scale_start
         self.positive_power = np.zeros(n)  # W, mean over the last policy step's substeps
+        self.wheel_circulation = np.zeros(n)  # W, likewise (metrics.circulating_power)
         # Evaluation overrides (bench/llc.py): fixed tiles and commands, no pushes.
         self.fixed_tiles: tuple[np.ndarray, np.ndarray] | None = None
         self.fixed_commands: np.ndarray | None = None
@@ -121,6 +122,7 @@ class LLCEnv(VecEnv):
         self.phase = layout.advance_phase(self.phase)  # observed with the next step's targets
         tau_sq = np.zeros(n)
         self.positive_power[:] = 0.0
+        self.wheel_circulation[:] = 0.0
         for k in range(self.substeps):
             # the previous targets hold until each robot's command latency has passed
             fresh = (k >= self.latency)[:, None]
@@ -133,6 +135,8 @@ class LLCEnv(VecEnv):
             self.batch.step(nstep=1)
             tau_sq += np.sum(tau**2, axis=1) / self.substeps
             self.positive_power -= rewards.mechanical_power(tau, qd) / self.substeps
+            self.wheel_circulation -= rewards.wheel_power_circulation(
+                tau[:, NUM_LEG:], qd[:, NUM_LEG:]) / self.substeps
         self.leg_targets_2, self.leg_targets_1 = self.leg_targets_1, self.leg_targets
         self.leg_targets, self.wheel_targets = new_legs, new_wheels
         self.episode_length_buf += 1
@@ -190,6 +194,7 @@ class LLCEnv(VecEnv):
             "base_height": rewards.base_height(s["height"]),
             "torque": -tau_sq,
             "mechanical_power": -self.positive_power,
+            "wheel_power_circulation": -self.wheel_circulation,
             "joint_motion": rewards.joint_motion(qd_legs, (qd_legs - self.qd_legs_prev)
                                                  / rc.LLC_DT),
             "action_smoothness": rewards.action_smoothness(self.leg_targets, self.leg_targets_1,
@@ -251,8 +256,13 @@ class LLCEnv(VecEnv):
         self.curriculum.load_state(state["terrain"])
         self.command_scale = float(state["command_scale"])
 
-    def evaluate(self, types: np.ndarray, levels: np.ndarray, commands: np.ndarray | None) -> None:
-        """Reset every robot onto the given tiles, with fixed commands (None: random ones)."""
+    def evaluate(self, types: np.ndarray, levels: np.ndarray, commands: np.ndarray | None,
+                 seed: int | list[int] | None = None) -> None:
+        """Reset every robot onto the given tiles, with fixed commands (None: random ones).
+        `seed` restarts the random draws first (robots, noise, random commands), so that two
+        policies evaluated from the same seed meet the same robots, whatever came before."""
+        if seed is not None:
+            self.rng = np.random.default_rng(seed)
         self.fixed_tiles = (np.asarray(types), np.asarray(levels))
         self.fixed_commands = None if commands is None else np.asarray(commands, float)
         self._reset_envs(np.arange(self.num_envs))

@@ -60,6 +60,13 @@ def mechanical_power(tau: np.ndarray, qd: np.ndarray) -> np.ndarray:
     return -metrics.positive_power(tau, qd)
 
 
+def wheel_power_circulation(tau_wheels: np.ndarray, qd_wheels: np.ndarray) -> np.ndarray:
+    # Penalize power that braking wheels absorb while others drive (W): the tenth sitting's
+    # teachers pushed ~44 W per hind wheel against front wheels braking ~20 W each at 1.5 m/s.
+    # Unlike mechanical_power it leaves the legs' stepping untaxed.
+    return -metrics.circulating_power(tau_wheels, qd_wheels)
+
+
 def joint_motion(qd_legs: np.ndarray, qdd_legs: np.ndarray) -> np.ndarray:
     # Penalize leg joint velocities and accelerations against vibrations.
     return -np.sum(qd_legs**2 + 0.01 * qdd_legs**2, axis=1)

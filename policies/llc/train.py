@@ -25,11 +25,15 @@ from policies.llc.env import LLCEnv
 
 log = logging.getLogger(__name__)
 
+# The issue's limit on a training stage (teacher or student), summed over its sittings.
+STAGE_BUDGET_S = 2 * 3600.0
+
 
 @dataclass(frozen=True)
 class TeacherTrainConfig:
     iterations: int = 2000
-    max_wall_s: float = 2 * 3600.0
+    max_wall_s: float = 2 * 3600.0  # this sitting
+    stage_budget_s: float = STAGE_BUDGET_S  # all sittings of the run together
     # 48 steps x 512 robots = 24.6k samples per update (4 minibatches of 6k): with fewer,
     # the minibatch gradients were so noisy that the adaptive schedule drove the learning
     # rate down to 5e-5 to hold the KL target.
@@ -57,12 +61,16 @@ class TeacherTrainConfig:
 @dataclass(frozen=True)
 class StudentTrainConfig:
     iterations: int = 500
-    max_wall_s: float = 2 * 3600.0
+    max_wall_s: float = 2 * 3600.0  # this sitting
+    stage_budget_s: float = STAGE_BUDGET_S  # all sittings of the run together
     num_steps_per_env: int = 24
     save_interval: int = 20
     rnn_hidden_dim: int = 256
     hidden_dims: tuple[int, ...] = (256, 128)
+    # also the rate of a resumed run (its saved optimizer state carries the earlier rate)
     learning_rate: float = 1e-3
+    # rsl-rl's Distillation steps Adam once per gradient_length steps of each epoch: with
+    # 24-step rollouts, one step per iteration (0.7 s of a ~10 s iteration here)
     gradient_length: int = 24
     num_learning_epochs: int = 1
     rollout_std: float = 0.05
@@ -187,6 +195,15 @@ def save_training_state(runner, out: Path, cfg) -> None:
         indent=1, default=str) + "\n")
 
 
+def iterations_within_budget(wanted: int, stage_s: float, seconds_per_iteration: float | None,
+                             budget_s: float) -> int:
+    """How many of the `wanted` iterations of the next chunk fit in what is left of the
+    stage's wall-clock budget, at the measured rate (all of them while none is measured)."""
+    if seconds_per_iteration is None or seconds_per_iteration <= 0:
+        return wanted if stage_s < budget_s else 0
+    return max(0, min(wanted, int((budget_s - stage_s) // seconds_per_iteration)))
+
+
 def _on_all_cores(update):
     """Wrap the algorithm's update: MuJoCo is idle then, so torch may use every core; during
     rollouts it stays on one thread (oversubscribing the cores slowed the forward pass 25x)."""
@@ -236,20 +253,31 @@ def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
         seed[1] if seed is not None and latest == seed[0] else out)
     this_sitting = {"command": _command_line(),
                     "start_iteration": runner.current_learning_iteration, **(sitting or {})}
+    earlier_s = sum(x["wall_clock_s"] for x in sittings)
+    done_before = runner.current_learning_iteration
+    # the stage's pace so far, until this sitting has measured its own
+    pace = earlier_s / done_before if sittings and done_before else None
     while runner.current_learning_iteration < cfg.iterations:
-        chunk = min(cfg.save_interval, cfg.iterations - runner.current_learning_iteration)
+        wanted = min(cfg.save_interval, cfg.iterations - runner.current_learning_iteration)
+        chunk = iterations_within_budget(wanted, earlier_s + time.time() - start, pace,
+                                         cfg.stage_budget_s)
+        if chunk == 0:
+            log.info("stage budget reached: %.0f s of %.0f s", earlier_s + time.time() - start,
+                     cfg.stage_budget_s)
+            break
+        chunk_start = time.time()
         runner.learn(chunk)
         # rsl-rl's convention: the state's iteration is the last one done, and a resumed run
         # starts at the next (the training state used to say the count and skip one)
         save_training_state(runner, out, cfg)
         runner.current_learning_iteration += 1
+        pace = (time.time() - chunk_start) / chunk
         elapsed = time.time() - start
         this_sitting["wall_clock_s"] = round(elapsed)
         export(runner, {"iterations": runner.current_learning_iteration,
                         "env_steps": runner.current_learning_iteration * env_steps_per_it,
                         "wall_clock_s_this_sitting": round(elapsed),
-                        "wall_clock_s": sum(x["wall_clock_s"] for x in sittings)
-                        + round(elapsed),
+                        "wall_clock_s": round(earlier_s + elapsed),
                         "sittings": [*sittings, this_sitting]})
         curriculum_path(run_dir).write_text(json.dumps(runner.env.curriculum_state()) + "\n")
         log.info("iteration %d, %.0f s", runner.current_learning_iteration, elapsed)
@@ -357,6 +385,10 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         # from the configured one instead (e.g. a teacher that has trained on since)
         r.alg.load({"actor_state_dict": teacher["state_dict"]}, None, strict=True)
         log.info("distilling from %s (%s iterations)", teacher_path, teacher_iterations)
+        # and at the configured learning rate, not the one saved with the optimizer's state
+        for group in r.alg.optimizer.param_groups:
+            group["lr"] = cfg.learning_rate
+        r.alg.learning_rate = cfg.learning_rate
 
     def export(r, progress):
         save_checkpoint(out, r.alg.get_policy().state_dict(), arch, layout.layout_signature(),

@@ -3,7 +3,15 @@
 import numpy as np
 import pytest
 
-from bench.llc import _grid, _tracking, falls_by_terrain, wheel_friction_cot
+from bench.llc import (
+    _grid,
+    _tracking,
+    falls_by_terrain,
+    highest_level_crossed,
+    monotone_success,
+    wheel_friction_cot,
+    wilson_interval,
+)
 from policies.llc.terrain import TYPES
 from sim.robot import constants as rc
 
@@ -44,3 +52,37 @@ def test_falls_are_counted_per_terrain_type_drawn():
                       TYPES.index("stairs_up"), TYPES.index("stairs_up")])
     fell = np.array([False, True, True, True, False])
     assert falls_by_terrain(types, fell) == {"flat": [1, 2], "stairs_up": [2, 3]}
+
+
+def test_monotone_fit_pools_a_level_that_fewer_robots_cross_than_harder_ones():
+    # the eleventh sitting's slope probe, 10 robots per level: level 4's 4 of 10 lies below
+    # the harder levels' 8 8 6 10 9; pooled with them, 45 of 60 = 0.75 from level 4 on
+    crossed, robots = np.array([10, 10, 10, 9, 4, 8, 8, 6, 10, 9]), np.full(10, 10)
+    fit = monotone_success(crossed, robots)
+    assert fit == pytest.approx([1.0, 1.0, 1.0, 0.9] + [0.75] * 6)
+    assert highest_level_crossed(crossed, robots) == 9  # the first-below-half rule said 3
+
+
+def test_monotone_fit_keeps_a_real_limit_and_weights_levels_by_their_robots():
+    # 3 of 10 at level 2 pooled with 6 of 10 at level 3: 0.45, below half from level 2 on
+    crossed, robots = np.array([10, 8, 3, 6, 2, 0, 0, 0, 0, 0]), np.full(10, 10)
+    assert monotone_success(crossed, robots) == pytest.approx(
+        [1.0, 0.8, 0.45, 0.45, 0.2, 0, 0, 0, 0, 0])
+    assert highest_level_crossed(crossed, robots) == 1
+    # 4 of 10 and 7 of 10 pool to 0.55: both levels pass
+    assert highest_level_crossed(np.array([10, 8, 4, 7, 1, 0, 0, 0, 0, 0]), robots) == 3
+    # unequal counts: 1 of 4 and 5 of 6 pool to 6 of 10 (an unweighted mean would be 0.54)
+    assert monotone_success(np.array([4, 1, 5]), np.array([4, 4, 6])) == pytest.approx(
+        [1.0, 0.6, 0.6])
+    # nothing crossed at all
+    assert highest_level_crossed(np.zeros(10, int), robots) == -1
+
+
+def test_wilson_interval_of_a_fall_rate():
+    # 7 of 100, z = 1.96: center (0.07 + 0.0192) / 1.0384 = 0.0859, half-width
+    # 1.96 / 1.0384 x sqrt(0.07 x 0.93 / 100 + 3.8416 / 40000) = 0.0516
+    lo, hi = wilson_interval(7, 100)
+    assert (lo, hi) == (pytest.approx(0.0343, abs=2e-4), pytest.approx(0.1375, abs=2e-4))
+    # no fall in 100 episodes does not show a 2 % target met: the interval reaches 3.7 %
+    lo, hi = wilson_interval(0, 100)
+    assert lo == 0.0 and hi == pytest.approx(0.037, abs=1e-3)

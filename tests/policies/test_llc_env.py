@@ -34,8 +34,8 @@ def test_reset_and_step_shapes_without_nan(env):
 
 
 def test_every_reward_term_is_logged_and_power_is_what_the_bench_counts():
-    # the power term is off by default (docs/llc.md, tenth sitting): switched on here
-    scales = RewardScales(mechanical_power=1e-3)
+    # the power terms are off by default (docs/llc.md, tenth sitting): switched on here
+    scales = RewardScales(mechanical_power=1e-3, wheel_power_circulation=2e-3)
     env = LLCEnv(LLCEnvConfig(num_envs=2, num_threads=1, rewards=scales))
     _, _, _, extras = env.step(torch.zeros(2, layout.NUM_ACTIONS))
     assert {f"/reward/{name}" for name in asdict(scales)} <= set(extras["log"])
@@ -43,6 +43,11 @@ def test_every_reward_term_is_logged_and_power_is_what_the_bench_counts():
     assert env.positive_power.min() > 0.0
     assert extras["log"]["/reward/mechanical_power"] == pytest.approx(
         -1e-3 * env.positive_power.mean())
+    # the circulating wheel power is a part of the wheels' power, which is a part of it all
+    assert (env.wheel_circulation >= 0.0).all()
+    assert (env.wheel_circulation <= env.positive_power).all()
+    assert extras["log"]["/reward/wheel_power_circulation"] == pytest.approx(
+        -2e-3 * env.wheel_circulation.mean())
 
 
 def test_standing_on_flat_ground_observes_gravity_and_flat_heights(env):
@@ -262,3 +267,20 @@ def test_a_fresh_curriculum_stays_on_flat_ground_through_its_warm_up():
     old = TerrainCurriculum(3, 2, CurriculumConfig(flat_warmup_episodes=4))
     old.load_state({"success": cur.state()["success"]})
     assert not old.warming_up()
+
+
+def test_an_evaluation_seed_draws_the_same_robots_whatever_came_before(env):
+    def robots():
+        return (env.body_mass[:, env.index.base_body].copy(), env.actuators.c1.copy(),
+                env.latency.copy(), env.friction[:, env.world_geoms].copy(), env.commands.copy())
+
+    tiles = np.zeros(8, int)
+    env.evaluate(tiles, tiles, None, seed=[1, 2])
+    first = robots()
+    for _ in range(5):  # another history: steps, random actions, another seed's robots
+        env.step(torch.rand(8, layout.NUM_ACTIONS))
+    env.evaluate(tiles, tiles, None, seed=[1, 3])
+    assert not np.array_equal(robots()[0], first[0])
+    env.evaluate(tiles, tiles, None, seed=[1, 2])
+    for again, before in zip(robots(), first, strict=True):
+        assert np.array_equal(again, before)

@@ -53,6 +53,20 @@ def test_mechanical_power_counts_only_positive_joint_power():
     assert rewards.mechanical_power(np.zeros((2, 3)), qd.repeat(2, 0)).tolist() == [0.0, 0.0]
 
 
+def test_wheel_power_circulation_is_what_driving_wheels_push_into_braking_ones():
+    # the tenth sitting's fight: hind wheels drive 4 Nm at 11 rad/s (44 W each), front ones
+    # brake -0.8 and -1.0 Nm at 11 rad/s (8.8 and 11 W): 19.8 W flow from the hind wheels
+    # through the ground into the front ones
+    tau, qd = np.array([[-0.8, -1.0, 4.0, 4.0]]), np.full((1, 4), 11.0)
+    assert rewards.wheel_power_circulation(tau, qd)[0] == pytest.approx(-19.8)
+    # braking harder than the others drive: only what they drive circulates (88 W)
+    assert rewards.wheel_power_circulation(np.array([[-5.0, -5.0, 4.0, 4.0]]), qd)[0] == (
+        pytest.approx(-88.0))
+    # all four driving, or all four braking: no fight
+    assert rewards.wheel_power_circulation(np.full((1, 4), 4.0), qd)[0] == 0.0
+    assert rewards.wheel_power_circulation(np.full((1, 4), -4.0), qd)[0] == 0.0
+
+
 def test_knee_constraint_only_past_the_threshold():
     thresholds = np.array([-0.2, 0.2])  # a front knee (bends negative), a hind knee
     bent = rewards.joint_constraint(np.array([[-1.4, 1.4]]), thresholds)

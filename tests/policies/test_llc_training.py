@@ -15,6 +15,7 @@ from policies.llc.policy import LLCPolicy
 from policies.llc.train import (
     StudentTrainConfig,
     TeacherTrainConfig,
+    iterations_within_budget,
     model_kwargs,
     set_aside_earlier_run,
     start_at_prior,
@@ -101,14 +102,30 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     other_teacher = tmp_path / "other_teacher.pt"
     save_checkpoint(other_teacher, moved, first["architecture"], layout.layout_signature(),
                     {"kind": "llc_teacher", "iterations": 99})
-    train_student(replace(student_cfg, iterations=3, teacher_checkpoint=str(other_teacher)),
-                  tmp_path / "student_run", student_out)
+    # ... and at the configured learning rate, not the 1e-3 saved with the optimizer state
+    train_student(replace(student_cfg, iterations=3, teacher_checkpoint=str(other_teacher),
+                          learning_rate=2e-4), tmp_path / "student_run", student_out)
     state = torch.load(training_state_path(student_out), weights_only=False)
     for name, value in moved.items():
         assert torch.equal(state["teacher_state_dict"][name], value), name
+    assert [g["lr"] for g in state["optimizer_state_dict"]["param_groups"]] == [2e-4]
+    # a stage whose wall-clock budget is spent trains no further
+    spent = replace(student_cfg, iterations=5, stage_budget_s=0.0)
+    assert train_student(spent, tmp_path / "student_run", student_out)["iterations"] == 3
     sittings = json.loads(student_out.with_suffix(".json").read_text())["sittings"]
     assert [(x["start_iteration"], x["teacher_iterations"]) for x in sittings] == [(0, 4),
                                                                                  (2, 99)]
+
+
+def test_a_chunk_is_cut_to_what_is_left_of_the_stage_budget():
+    # 6721 s of 7200 spent at 8.5 s per iteration: 479 s left, room for 56 iterations
+    assert iterations_within_budget(20, 6721.0, 8.5, 7200.0) == 20
+    assert iterations_within_budget(20, 7100.0, 8.5, 7200.0) == 11  # 100 s: 11.8 iterations
+    assert iterations_within_budget(20, 7195.0, 8.5, 7200.0) == 0
+    assert iterations_within_budget(20, 7300.0, 8.5, 7200.0) == 0
+    # no pace measured yet: the whole chunk, unless the budget is already spent
+    assert iterations_within_budget(20, 0.0, None, 7200.0) == 20
+    assert iterations_within_budget(20, 7200.0, None, 7200.0) == 0
 
 
 def test_a_fresh_run_sets_the_earlier_one_aside(tmp_path):
