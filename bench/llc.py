@@ -158,10 +158,10 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     folder = folder or CHECKPOINT_DIR
     torch.set_num_threads(1)
     n = 45 if quick else 100
+    policy = LLCPolicy.load(controller, n, folder)  # a missing checkpoint fails at once
     # evaluated at the twin's 400 Hz, whatever rate the policy was trained at
     env = LLCEnv(LLCEnvConfig(num_envs=n, terrain_seed=HELD_OUT_TERRAIN_SEED, seed=seed,
                               resample_probability=0.0, physics_dt=rc.PHYSICS_DT))
-    policy = LLCPolicy.load(controller, n, folder)
     grid = _grid()
     commands = np.resize(grid, (n, 3))
     flat = np.zeros(n, int)
