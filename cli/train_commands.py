@@ -19,20 +19,69 @@ Out = Annotated[Path | None, typer.Option("--out", help="Exported checkpoint pat
 Fresh = Annotated[bool, typer.Option("--fresh", help="Do not resume from the run folder.")]
 
 
+def parse_scales(pairs: list[str]) -> dict[str, float]:
+    """{"name": scale} from ["name=scale", ...]."""
+    scales = {}
+    for pair in pairs:
+        name, sep, value = pair.partition("=")
+        try:
+            scales[name.strip()] = float(value)
+        except ValueError:
+            sep = ""
+        if not sep:
+            raise ValueError(f"--reward {pair!r}: expected NAME=SCALE, e.g. torque=1e-5")
+    return scales
+
+
+def parse_widths(text: str) -> tuple[int, ...]:
+    """(256, 128, 64) from "256,128,64"."""
+    try:
+        widths = tuple(int(w) for w in text.split(","))
+    except ValueError:
+        widths = ()
+    if not widths or min(widths) < 1:
+        raise ValueError(f"--hidden-dims {text!r}: expected layer widths, e.g. 256,128,64")
+    return widths
+
+
 @train_app.command("llc-teacher")
 def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: Hours = 2.0,
                 run_dir: RunDir = None, out: Out = None, fresh: Fresh = False,
                 widen_from: Annotated[Path | None, typer.Option(
                     "--widen-from", help="Start from this teacher checkpoint (and its training "
                     "state), trained before observation terms were added.")] = None,
+                hidden_dims: Annotated[str | None, typer.Option(
+                    "--hidden-dims", help="Actor and critic MLP widths, e.g. 256,128,64 "
+                    "(default 512,256,128).")] = None,
+                learning_epochs: Annotated[int | None, typer.Option(
+                    "--learning-epochs", help="PPO passes over each rollout (default 5).")]
+                = None,
+                reward: Annotated[list[str] | None, typer.Option(
+                    "--reward", help="NAME=SCALE: the scale of a reward term (repeatable), "
+                    "e.g. wheel_power_circulation=3e-3.")] = None,
                 as_json: JsonOption = False) -> None:
     """Privileged teacher MLP with PPO on the parameterized terrains."""
     from policies.checkpoints import CheckpointError
-    from policies.llc.train import TeacherTrainConfig, train_teacher, with_overrides
+    from policies.llc.train import (
+        TeacherTrainConfig,
+        train_teacher,
+        with_overrides,
+        with_reward_scales,
+    )
 
     cfg = with_overrides(TeacherTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
+    changes = {}
+    try:
+        cfg = with_reward_scales(cfg, parse_scales(reward or []))
+        if hidden_dims is not None:
+            changes["hidden_dims"] = parse_widths(hidden_dims)
+    except ValueError as err:
+        fail(str(err))
     if iterations is not None:
-        cfg = replace(cfg, iterations=iterations)
+        changes["iterations"] = iterations
+    if learning_epochs is not None:
+        changes["num_learning_epochs"] = learning_epochs
+    cfg = replace(cfg, **changes)
     try:
         summary = train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh,
                                 widen_from=widen_from)

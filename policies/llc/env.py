@@ -87,6 +87,9 @@ class LLCEnv(VecEnv):
         self.curriculum = TerrainCurriculum(len(TYPES), LEVELS, c.curriculum, c.seed)
         n = c.num_envs
         self.episode_length_buf = torch.zeros(n, dtype=torch.long)
+        # steps since each robot's reset; episode_length_buf may start at random lengths
+        # (rsl-rl's init_at_random_ep_len), which must not enter the success scores
+        self.scored_steps = np.zeros(n)
         self.commands = np.zeros((n, 3))
         self.phase = np.zeros(n)  # gait clock (layout.GAIT_PERIOD_S)
         self.actions = np.zeros((n, 16))
@@ -140,6 +143,7 @@ class LLCEnv(VecEnv):
         self.leg_targets_2, self.leg_targets_1 = self.leg_targets_1, self.leg_targets
         self.leg_targets, self.wheel_targets = new_legs, new_wheels
         self.episode_length_buf += 1
+        self.scored_steps += 1
 
         state = self._state()
         reward, terms = self._rewards(state, tau_sq)
@@ -151,7 +155,7 @@ class LLCEnv(VecEnv):
         log = {f"/reward/{k}": float(v.mean()) for k, v in terms.items()}
         done_ids = np.flatnonzero(done)
         if len(done_ids):
-            scores = self.success_sum[done_ids] / self.episode_length_buf.numpy()[done_ids]
+            scores = self.success_sum[done_ids] / self.scored_steps[done_ids]
             self.curriculum.update(self.tile[0][done_ids], self.tile[1][done_ids], scores)
             log["/episode/fall_rate"] = float(terminated[done_ids].mean())
             log["/episode/success"] = float(scores.mean())
@@ -307,6 +311,7 @@ class LLCEnv(VecEnv):
         self.qd_legs_prev[ids] = 0.0
         self.episode_length_buf[torch.as_tensor(ids)] = 0
         self.success_sum[ids] = 0.0
+        self.scored_steps[ids] = 0.0
         self.v_filtered[ids] = 0.0
         mask = np.zeros(self.num_envs, bool)
         mask[ids] = True

@@ -12,7 +12,7 @@ import re
 import shlex
 import sys
 import time
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
 import torch
@@ -20,7 +20,7 @@ from rsl_rl.runners import DistillationRunner, OnPolicyRunner
 
 from policies.checkpoints import CHECKPOINT_DIR, save_checkpoint
 from policies.llc import layout
-from policies.llc.config import LLCEnvConfig
+from policies.llc.config import LLCEnvConfig, RewardScales
 from policies.llc.env import LLCEnv
 
 log = logging.getLogger(__name__)
@@ -55,6 +55,10 @@ class TeacherTrainConfig:
     # sixth sitting: the teachers so far turned one way better than the other (0.73 / 0.70
     # rad/s yaw error for +1 / -1) and never learned to step sideways either way.
     symmetry_augmentation: bool = True
+    # The first chunk of each sitting starts every robot's episode at a random length
+    # (rsl-rl's init_at_random_ep_len): a sitting resets all robots at once, and without it
+    # its first ~20 iterations (one 10 s episode) held only the first seconds of episodes.
+    stagger_episode_starts: bool = True
     env: LLCEnvConfig = field(default_factory=LLCEnvConfig)
 
 
@@ -75,6 +79,7 @@ class StudentTrainConfig:
     num_learning_epochs: int = 1
     rollout_std: float = 0.05
     teacher_checkpoint: str = str(CHECKPOINT_DIR / "llc_teacher.pt")
+    stagger_episode_starts: bool = True  # as in TeacherTrainConfig
     env: LLCEnvConfig = field(default_factory=LLCEnvConfig)
 
 
@@ -266,7 +271,8 @@ def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
                      cfg.stage_budget_s)
             break
         chunk_start = time.time()
-        runner.learn(chunk)
+        first_chunk = runner.current_learning_iteration == done_before
+        runner.learn(chunk, init_at_random_ep_len=cfg.stagger_episode_starts and first_chunk)
         # rsl-rl's convention: the state's iteration is the last one done, and a resumed run
         # starts at the next (the training state used to say the count and skip one)
         save_training_state(runner, out, cfg)
@@ -409,5 +415,15 @@ def _teacher_curriculum(teacher_checkpoint: Path) -> dict | None:
 def with_overrides(cfg, **env_overrides):
     """A copy of a train config with some environment fields changed."""
     return replace(cfg, env=replace(cfg.env, **env_overrides))
+
+
+def with_reward_scales(cfg, scales: dict[str, float]):
+    """A copy of a train config with some reward scales changed (names of `RewardScales`)."""
+    known = {f.name for f in fields(RewardScales)}
+    unknown = sorted(set(scales) - known)
+    if unknown:
+        raise ValueError(f"unknown reward term(s) {', '.join(unknown)}; the terms are "
+                         f"{', '.join(sorted(known))}")
+    return with_overrides(cfg, rewards=replace(cfg.env.rewards, **scales))
 
 

@@ -284,3 +284,17 @@ def test_an_evaluation_seed_draws_the_same_robots_whatever_came_before(env):
     env.evaluate(tiles, tiles, None, seed=[1, 2])
     for again, before in zip(robots(), first, strict=True):
         assert np.array_equal(again, before)
+
+
+def test_a_staggered_start_scores_episodes_by_their_own_steps(env):
+    # rsl-rl's init_at_random_ep_len sets episode lengths at random, so the first time-out
+    # comes early; the score of such an episode is over the steps the robot drove. Standing
+    # still on flat ground when told to (nu = 1 every step), that is 1, not 3 / 500.
+    tiles = np.zeros(8, int)
+    env.evaluate(tiles, tiles, np.zeros((8, 3)), seed=0)
+    env.episode_length_buf[:] = env.max_episode_length - 3
+    for _ in range(3):
+        _, _, done, extras = env.step(torch.zeros(8, layout.NUM_ACTIONS))
+    assert done.all() and extras["time_outs"].all()
+    assert extras["log"]["/episode/success"] == pytest.approx(1.0)
+    assert (env.scored_steps == 0).all() and (env.episode_length_buf == 0).all()

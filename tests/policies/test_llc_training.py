@@ -24,6 +24,7 @@ from policies.llc.train import (
     train_teacher,
     training_state_path,
     with_overrides,
+    with_reward_scales,
 )
 
 
@@ -153,3 +154,13 @@ def test_a_fresh_teacher_acts_on_the_prior():
     assert actor(obs).detach().abs().max() > 0.1
     start_at_prior(actor)
     assert actor(obs).detach().abs().max() < 0.01
+
+
+def test_reward_scales_are_set_by_name_and_unknown_names_refused():
+    cfg = with_reward_scales(TeacherTrainConfig(), {"wheel_power_circulation": 3e-3})
+    assert cfg.env.rewards.wheel_power_circulation == 3e-3
+    assert cfg.env.rewards.torque == TeacherTrainConfig().env.rewards.torque == 1e-5
+    assert with_reward_scales(cfg, {}) == cfg
+    with pytest.raises(ValueError, match="unknown reward term.*wheel_power; the terms are "
+                       "action_smoothness, "):
+        with_reward_scales(cfg, {"wheel_power": 1.0})

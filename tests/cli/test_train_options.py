@@ -1,0 +1,32 @@
+"""Options of `citynav train`: parsed into the training config, bad ones refused by name
+before any environment is built."""
+
+import pytest
+from typer.testing import CliRunner
+
+from cli.main import app
+from cli.train_commands import parse_scales, parse_widths
+
+
+def test_reward_scales_and_widths_parse():
+    assert parse_scales(["wheel_power_circulation=3e-3", " torque = 2e-5"]) == {
+        "wheel_power_circulation": 3e-3, "torque": 2e-5}
+    assert parse_widths("256,128,64") == (256, 128, 64)
+    for bad in ("torque", "torque=", "torque=fast"):
+        with pytest.raises(ValueError, match=f"--reward '{bad}': expected NAME=SCALE"):
+            parse_scales([bad])
+    for bad in ("", "256,,64", "256,0", "wide"):
+        with pytest.raises(ValueError, match="expected layer widths"):
+            parse_widths(bad)
+
+
+@pytest.mark.parametrize("args, reason", [
+    (["--reward", "wheel_fight=1"], "unknown reward term(s) wheel_fight; the terms are"),
+    (["--hidden-dims", "256,x"], "--hidden-dims '256,x': expected layer widths"),
+])
+def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
+    result = CliRunner().invoke(app, ["train", "llc-teacher", "--run-dir", str(tmp_path / "run"),
+                                      "--out", str(tmp_path / "t.pt"), *args])
+    assert result.exit_code != 0 and result.stdout == ""
+    assert result.stderr.strip().startswith("error:") and reason in result.stderr
+    assert not (tmp_path / "run").exists() and not (tmp_path / "t.pt").exists()
