@@ -17,6 +17,9 @@ Hours = Annotated[float, typer.Option("--max-hours", help="Stop after this wall-
 RunDir = Annotated[Path | None, typer.Option("--run-dir", help="Folder of the training run.")]
 Out = Annotated[Path | None, typer.Option("--out", help="Exported checkpoint path.")]
 Fresh = Annotated[bool, typer.Option("--fresh", help="Do not resume from the run folder.")]
+LearningEpochs = Annotated[int | None, typer.Option(
+    "--learning-epochs", help="Passes over each rollout (default: teacher 5 PPO epochs; "
+    "student 1, one gradient step per iteration).")]
 
 
 def parse_scales(pairs: list[str]) -> dict[str, float]:
@@ -53,9 +56,7 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 hidden_dims: Annotated[str | None, typer.Option(
                     "--hidden-dims", help="Actor and critic MLP widths, e.g. 256,128,64 "
                     "(default 512,256,128).")] = None,
-                learning_epochs: Annotated[int | None, typer.Option(
-                    "--learning-epochs", help="PPO passes over each rollout (default 5).")]
-                = None,
+                learning_epochs: LearningEpochs = None,
                 reward: Annotated[list[str] | None, typer.Option(
                     "--reward", help="NAME=SCALE: the scale of a reward term (repeatable), "
                     "e.g. wheel_power_circulation=3e-3.")] = None,
@@ -97,9 +98,7 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 learning_rate: Annotated[float | None, typer.Option(
                     "--learning-rate", help="Adam's rate, also for a resumed run (default "
                     "1e-3).")] = None,
-                learning_epochs: Annotated[int | None, typer.Option(
-                    "--learning-epochs", help="Passes over each rollout (default 1: one "
-                    "gradient step per iteration).")] = None,
+                learning_epochs: LearningEpochs = None,
                 as_json: JsonOption = False) -> None:
     """GRU student distilled from the teacher with DAgger on noisy observations."""
     from policies.llc.train import StudentTrainConfig, train_student, with_overrides
