@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from policies.checkpoints import CHECKPOINT_DIR
+from policies.checkpoints import CHECKPOINT_DIR, CheckpointError
 from policies.llc.config import LLCEnvConfig
 from policies.llc.env import LLCEnv
 from policies.llc.policy import LLCPolicy
@@ -159,9 +159,17 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     torch.set_num_threads(1)
     n = 45 if quick else 100
     policy = LLCPolicy.load(controller, n, folder)  # a missing checkpoint fails at once
-    # evaluated at the twin's 400 Hz, whatever rate the policy was trained at
+    # the student's gap is to its own teacher, which acts through the same gait prior
+    teacher = None if controller == "llc-teacher" else LLCPolicy.load("llc-teacher", n, folder)
+    if teacher is not None and teacher.lateral_lift != policy.lateral_lift:
+        raise CheckpointError(f"{folder}: the student and the teacher were trained with "
+                              f"different gait priors (lateral lift {policy.lateral_lift} "
+                              f"and {teacher.lateral_lift} rad): not a student and its teacher")
+    # evaluated at the twin's 400 Hz, whatever rate the policy was trained at, through the
+    # policy's own gait prior
     env = LLCEnv(LLCEnvConfig(num_envs=n, terrain_seed=HELD_OUT_TERRAIN_SEED, seed=seed,
-                              resample_probability=0.0, physics_dt=rc.PHYSICS_DT))
+                              resample_probability=0.0, physics_dt=rc.PHYSICS_DT,
+                              gait_lateral_lift=policy.lateral_lift))
     grid = _grid()
     commands = np.resize(grid, (n, 3))
     flat = np.zeros(n, int)
@@ -233,8 +241,7 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
         result[key] = round(best, digits)
         result["crossed_per_level"][kind] = crossed
 
-    if controller != "llc-teacher":
-        teacher = LLCPolicy.load("llc-teacher", n, folder)
+    if teacher is not None:
         tlog = rollout(env, teacher, seconds, flat, flat, commands, [seed, 0])  # the same robots
         tlin, _ = _tracking(tlog, commands)
         result["teacher_flat_tracking_error_mps"] = round(float(tlin[in_grid].mean()), 3)

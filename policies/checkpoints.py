@@ -9,6 +9,7 @@ Loading refuses a checkpoint whose layout differs from the code's, naming the di
 
 import json
 import subprocess
+from collections.abc import Callable
 from pathlib import Path
 
 import torch
@@ -46,8 +47,10 @@ def save_checkpoint(path: Path, state_dict: dict, architecture: dict, layout: di
     tmp_meta.replace(meta_path)
 
 
-def load_checkpoint(path: Path, expected_layout: dict) -> dict:
-    """The checkpoint's payload, after checking that its layout is the code's."""
+def load_checkpoint(path: Path, expected_layout: dict | Callable[[dict], dict]) -> dict:
+    """The checkpoint's payload, after checking that its layout is the code's.
+    `expected_layout` may be a function of the file's layout, for the parts of a layout that
+    are a policy's own (the LLC's gait prior)."""
     path = Path(path)
     if not path.is_file():
         raise CheckpointError(f"{path}: checkpoint not found (train it with `citynav train`)")
@@ -58,6 +61,8 @@ def load_checkpoint(path: Path, expected_layout: dict) -> dict:
     if not isinstance(payload, dict) or not {"state_dict", "layout", "architecture"} <= set(
             payload):
         raise CheckpointError(f"{path}: not a citynav checkpoint (no state_dict/layout)")
+    if callable(expected_layout):
+        expected_layout = expected_layout(payload["layout"])
     diff = _differences(payload["layout"], expected_layout)
     if diff:
         raise CheckpointError(f"{path}: trained with another observation/action layout: "

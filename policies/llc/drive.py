@@ -91,7 +91,7 @@ class LLCRunner:
         """One 50 Hz step: observe, act, 8 physics steps; returns mean positive power."""
         self.actions = self.policy.act(self.observation(command))
         legs, wheels = layout.actions_to_targets(self.actions, np.asarray(command, float)[None],
-                                                 self.phase)
+                                                 self.phase, self.policy.lateral_lift)
         self.phase = layout.advance_phase(self.phase)
         self.world.set_targets(legs[0], wheels[0])
         power = 0.0

@@ -121,7 +121,7 @@ class LLCEnv(VecEnv):
         c, n, idx = self.cfg, self.num_envs, self.index
         self.actions = np.clip(actions.detach().cpu().numpy().astype(float), -5.0, 5.0)
         new_legs, new_wheels = layout.actions_to_targets(self.actions, self.commands,
-                                                         self.phase)
+                                                         self.phase, c.gait_lateral_lift)
         self.phase = layout.advance_phase(self.phase)  # observed with the next step's targets
         tau_sq = np.zeros(n)
         self.positive_power[:] = 0.0

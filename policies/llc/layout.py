@@ -45,8 +45,17 @@ _FRONT_SIGN = np.array([1.0 if leg[1] == "F" else -1.0 for leg in rc.LEGS])
 # action at mu 0.8, 200 Hz, 5 s (sixth sitting): all commands stayed up; v_y 0.27 / -0.22
 # m/s for +-0.6 in place, 0.28 at v_x -1, 0.55 at 2.5 m/s; 0.18-0.30 at mu 0.7-1.0, and
 # hardly any at mu 0.4 (the stance wheels slip).
+# Sideways the swing wheels dragged: zero action in the bench's environment (400 Hz, robots
+# of seed 1, seconds 1-5) moved 0.25 / -0.29 m/s for +-0.6 in place with a lift of 0.25 rad,
+# 0.38 / -0.40 with 0.35, 0.53 / -0.54 with 0.45 and 0.68 / -0.60 with 0.55, none falling;
+# every teacher trained on 0.25 stepped at ~0.3 m/s. A higher lift in the turning trot
+# over-turned (1.32 rad/s for 1 in place) and slowed it at speed (0.8 m/s for 2 at -1 rad/s
+# against 1.3), so the lateral lift is its own parameter (fourteenth sitting).
 GAIT_PERIOD_S = 0.3
-GAIT_LIFT = 0.25  # rad of HFE (twice that of KFE) at mid-swing
+GAIT_LIFT = 0.25  # rad of HFE (twice that of KFE) at mid-swing of the turning trot
+# ... of the lateral trot, for policies trained from the fourteenth sitting on. A checkpoint
+# carries its own in its layout; one without it was trained with GAIT_LIFT.
+GAIT_LATERAL_LIFT = 0.5
 GAIT_HAA_GAIN = 3.0
 GAIT_MAX_HAA = 0.35  # rad; the HAA range is +-0.6
 GAIT_FULL_SPEED = 0.2  # m/s of |v_y| for the full lift
@@ -134,16 +143,17 @@ def phase_features(phase: np.ndarray) -> np.ndarray:
     return np.stack([np.sin(angle), np.cos(angle)], axis=-1)
 
 
-def trot_gait(commands: np.ndarray, phase: np.ndarray) -> np.ndarray:
+def trot_gait(commands: np.ndarray, phase: np.ndarray, lateral_lift: float) -> np.ndarray:
     """(n, 3) commands and (n,) gait phases -> (n, 12) leg offsets of the trot that steps
-    sideways and turns (see GAIT_PERIOD_S and TURN_GAIT_START)."""
+    sideways and turns (see GAIT_PERIOD_S and TURN_GAIT_START); `lateral_lift` is the
+    policy's (see GAIT_LATERAL_LIFT)."""
     v_y, stepping_turn = commands[:, 1:2], turn_gait_fraction(commands)
     # (n, 4) sideways speed of each hip, of the turn only where it is stepped
     hip_speed = v_y + stepping_turn * commands[:, 2:3] * WHEEL_X
     sweep = np.clip(GAIT_HAA_GAIN * hip_speed * GAIT_PERIOD_S / (4 * LEG_LENGTH),
                     -GAIT_MAX_HAA, GAIT_MAX_HAA)
-    lifted = np.maximum(np.clip(np.abs(v_y) / GAIT_FULL_SPEED, 0.0, 1.0), stepping_turn)
-    lift = GAIT_LIFT * lifted
+    sideways = np.clip(np.abs(v_y) / GAIT_FULL_SPEED, 0.0, 1.0)
+    lift = np.maximum(lateral_lift * sideways, GAIT_LIFT * stepping_turn)
     leg_phase = (np.asarray(phase, float)[:, None] - _PAIR_OFFSET) % 1.0  # (n, 4)
     swing = leg_phase < 0.5
     progress = np.where(swing, leg_phase, leg_phase - 0.5) / 0.5
@@ -155,7 +165,8 @@ def trot_gait(commands: np.ndarray, phase: np.ndarray) -> np.ndarray:
     return offsets
 
 
-def leg_feedforward(commands: np.ndarray, phase: np.ndarray) -> np.ndarray:
+def leg_feedforward(commands: np.ndarray, phase: np.ndarray, lateral_lift: float
+                    ) -> np.ndarray:
     """(n, 3) commands and (n,) gait phases -> (n, 12) leg posture: the default, hips biased
     against the wheels' sideways scrub while turning on the wheels (see SCRUB_HAA_BIAS), and
     the trot (see GAIT_PERIOD_S)."""
@@ -163,15 +174,15 @@ def leg_feedforward(commands: np.ndarray, phase: np.ndarray) -> np.ndarray:
     turning = np.clip(commands[:, 2:3] / SCRUB_FULL_RATE, -1.0, 1.0)
     scrubbing = 1.0 - turn_gait_fraction(commands)
     legs[:, _HAA] += SCRUB_HAA_BIAS * turning * scrubbing * _FRONT_SIGN
-    return legs + trot_gait(commands, phase)
+    return legs + trot_gait(commands, phase, lateral_lift)
 
 
-def actions_to_targets(actions: np.ndarray, commands: np.ndarray, phase: np.ndarray
-                       ) -> tuple[np.ndarray, np.ndarray]:
+def actions_to_targets(actions: np.ndarray, commands: np.ndarray, phase: np.ndarray,
+                       lateral_lift: float) -> tuple[np.ndarray, np.ndarray]:
     """(n, 16) policy actions, (n, 3) commands and (n,) gait phases -> (leg position targets
     (n, 12), wheel velocity targets (n, 4)): legs around the prior posture and gait, wheels
-    around the skid-steer prior."""
-    legs = leg_feedforward(commands, phase) + LEG_ACTION_SCALE * actions[:, :12]
+    around the skid-steer prior. `lateral_lift` is the policy's (GAIT_LATERAL_LIFT)."""
+    legs = leg_feedforward(commands, phase, lateral_lift) + LEG_ACTION_SCALE * actions[:, :12]
     wheels = wheel_feedforward(commands) + WHEEL_ACTION_SCALE * actions[:, 12:]
     return legs, wheels
 
@@ -187,8 +198,34 @@ def concat_terms(terms: tuple, values: dict[str, np.ndarray]) -> np.ndarray:
     return np.concatenate(parts, axis=-1).astype(np.float32)
 
 
-def layout_signature() -> dict:
-    """What a checkpoint must agree with to be loaded (see checkpoints.py)."""
+def lateral_lift_of(signature: dict) -> float | None:
+    """The lateral lift a checkpoint's layout records; None for one trained before the
+    fourteenth sitting, whose lateral trot lifted by GAIT_LIFT."""
+    return signature.get("leg_feedforward", {}).get("trot_gait", {}).get("lateral_lift")
+
+
+def policy_lateral_lift(signature: dict) -> float:
+    """The lateral lift to run a checkpoint with."""
+    lift = lateral_lift_of(signature)
+    return GAIT_LIFT if lift is None else float(lift)
+
+
+def expected_signature(found: dict) -> dict:
+    """The code's layout for a checkpoint whose file records `found` (`load_checkpoint`):
+    everything must agree but the gait prior, which is the policy's own."""
+    return layout_signature(lateral_lift_of(found))
+
+
+def layout_signature(lateral_lift: float | None = GAIT_LATERAL_LIFT) -> dict:
+    """What a checkpoint must agree with to be loaded (see checkpoints.py). A policy's gait
+    prior is its own: `lateral_lift` None is the layout of the checkpoints from before it was
+    a parameter (their lateral trot lifted by GAIT_LIFT)."""
+    trot = {"period_s": GAIT_PERIOD_S, "lift": GAIT_LIFT, "haa_gain": GAIT_HAA_GAIN,
+            "max_haa": GAIT_MAX_HAA, "full_speed": GAIT_FULL_SPEED,
+            "hip_x": WHEEL_X.tolist(), "turn_start": TURN_GAIT_START,
+            "turn_full": TURN_GAIT_FULL}
+    if lateral_lift is not None:
+        trot["lateral_lift"] = lateral_lift
     return {"student_terms": [list(t) for t in STUDENT_TERMS],
             "teacher_terms": [list(t) for t in TEACHER_TERMS],
             "num_actions": NUM_ACTIONS, "leg_action_scale": LEG_ACTION_SCALE,
@@ -200,13 +237,7 @@ def layout_signature() -> dict:
             "leg_feedforward": {"model": "HAA bias x clip(omega_z / full_rate, -1, 1) x (1 - "
                                          "turning trot), front +, hind -",
                                 "haa_bias": SCRUB_HAA_BIAS, "full_rate": SCRUB_FULL_RATE,
-                                "trot_gait": {"period_s": GAIT_PERIOD_S, "lift": GAIT_LIFT,
-                                              "haa_gain": GAIT_HAA_GAIN,
-                                              "max_haa": GAIT_MAX_HAA,
-                                              "full_speed": GAIT_FULL_SPEED,
-                                              "hip_x": WHEEL_X.tolist(),
-                                              "turn_start": TURN_GAIT_START,
-                                              "turn_full": TURN_GAIT_FULL}},
+                                "trot_gait": trot},
             "nominal_base_height": NOMINAL_BASE_HEIGHT,
             "default_leg_positions": rc.DEFAULT_LEG_POSITIONS.tolist(),
             "command_ranges": {k: list(v) for k, v in COMMAND_RANGES.items()},

@@ -19,7 +19,8 @@ class LLCPolicy:
     """A teacher (MLP) or student (GRU) policy over `num_robots` robots, on the CPU."""
 
     def __init__(self, path: Path, num_robots: int = 1):
-        payload = load_checkpoint(path, layout.layout_signature())
+        payload = load_checkpoint(path, layout.expected_signature)
+        self.lateral_lift = layout.policy_lateral_lift(payload["layout"])
         arch = payload["architecture"]
         self.group = arch["obs_group"]
         self.obs_dim = arch["obs_dim"]

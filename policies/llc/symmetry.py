@@ -117,3 +117,29 @@ def augment(env=None, obs: TensorDict | None = None, actions: torch.Tensor | Non
     if actions is not None:
         actions = torch.cat([actions, mirror(actions, "actions")])
     return obs, actions
+
+
+# rsl-rl-lib's Symmetry.compute_loss runs the actor, with autograd, on the whole augmented
+# mini-batch even when the mirror loss is off and its value is only logged: 3.3 of 18 s of a
+# PPO update here (512-256-128, 5 epochs, 4 mini-batches). Logged from a slice of this many
+# samples without autograd it costs nothing noticeable.
+LOGGED_MIRROR_SAMPLES = 512
+
+
+def log_mirror_error_cheaply(symmetry) -> None:
+    """Replace `symmetry.compute_loss` (an rsl-rl `Symmetry` with data augmentation and no
+    mirror loss) by the same mirror error on the first `LOGGED_MIRROR_SAMPLES` samples of the
+    mini-batch and their mirror images, computed without autograd. The loss is detached in
+    that case anyway, so the update's gradients do not change."""
+    if symmetry is None or symmetry.use_mirror_loss or not symmetry.use_data_augmentation:
+        return
+
+    def compute_loss(actor, batch, original_batch_size: int) -> torch.Tensor:
+        k = min(LOGGED_MIRROR_SAMPLES, original_batch_size)
+        obs = batch.observations
+        with torch.no_grad():
+            means = actor(torch.cat([obs[:k], obs[original_batch_size:original_batch_size + k]]))
+            _, mirrored = augment(actions=means[:k])
+            return torch.nn.functional.mse_loss(means[k:], mirrored[k:])
+
+    symmetry.compute_loss = compute_loss

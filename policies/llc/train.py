@@ -22,6 +22,7 @@ from policies.checkpoints import CHECKPOINT_DIR, save_checkpoint
 from policies.llc import layout
 from policies.llc.config import LLCEnvConfig, RewardScales
 from policies.llc.env import LLCEnv
+from policies.llc.symmetry import log_mirror_error_cheaply
 
 log = logging.getLogger(__name__)
 
@@ -346,14 +347,21 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
                  widen_from)
     elif widen_from is not None:  # before building the env: a bad source fails at once
         seed = (widened_seed(Path(widen_from), run_dir), Path(widen_from))
+    # a run that goes on trains with the gait prior it was trained with so far
+    goes_on = resume and (own or training_state_path(out).is_file())
+    source = seed[1] if seed else (out if goes_on else None)
+    if source is not None and source.is_file():
+        cfg = with_gait_prior_of(cfg, _metadata(source).get("layout", {}))
     env = LLCEnv(cfg.env)
     runner = OnPolicyRunner(env, teacher_runner_cfg(cfg), log_dir=str(run_dir))
+    log_mirror_error_cheaply(runner.alg.symmetry)
     if seed is None and (not resume or (not own and not training_state_path(out).is_file())):
         start_at_prior(runner.alg.get_policy())
     arch = teacher_architecture(cfg)
 
     def export(r, progress):
-        save_checkpoint(out, r.alg.get_policy().state_dict(), arch, layout.layout_signature(),
+        save_checkpoint(out, r.alg.get_policy().state_dict(), arch,
+                        layout.layout_signature(cfg.env.gait_lateral_lift),
                         {"kind": "llc_teacher", "command": _command_line(),
                          "config": asdict(cfg), "curriculum": env.curriculum_state(),
                          **progress})
@@ -367,7 +375,8 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
 
     torch.set_num_threads(1)
     teacher_path = Path(cfg.teacher_checkpoint)
-    teacher = load_checkpoint(teacher_path, layout.layout_signature())
+    teacher = load_checkpoint(teacher_path, layout.expected_signature)
+    cfg = with_gait_prior_of(cfg, teacher["layout"])  # the student acts through its teacher's
     if not resume:
         set_aside_earlier_run(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -397,7 +406,8 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         r.alg.learning_rate = cfg.learning_rate
 
     def export(r, progress):
-        save_checkpoint(out, r.alg.get_policy().state_dict(), arch, layout.layout_signature(),
+        save_checkpoint(out, r.alg.get_policy().state_dict(), arch,
+                        layout.layout_signature(cfg.env.gait_lateral_lift),
                         {"kind": "llc_student", "command": _command_line(),
                          "config": asdict(cfg), "teacher": cfg.teacher_checkpoint,
                          "teacher_iterations": teacher_iterations, **progress})
@@ -415,6 +425,12 @@ def _teacher_curriculum(teacher_checkpoint: Path) -> dict | None:
 def with_overrides(cfg, **env_overrides):
     """A copy of a train config with some environment fields changed."""
     return replace(cfg, env=replace(cfg.env, **env_overrides))
+
+
+def with_gait_prior_of(cfg, checkpoint_layout: dict):
+    """A copy of a train config whose environment acts through the gait prior of a checkpoint
+    (its layout record): a run that goes on, or a student, keeps the prior it learned on."""
+    return with_overrides(cfg, gait_lateral_lift=layout.policy_lateral_lift(checkpoint_layout))
 
 
 def with_reward_scales(cfg, scales: dict[str, float]):

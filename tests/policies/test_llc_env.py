@@ -66,7 +66,8 @@ def test_action_scaling_to_targets():
     actions = np.zeros((1, 16))
     actions[0, 0] = 1.0
     actions[0, 12:] = 0.5
-    legs, wheels = layout.actions_to_targets(actions, np.zeros((1, 3)), np.zeros(1))
+    legs, wheels = layout.actions_to_targets(actions, np.zeros((1, 3)), np.zeros(1),
+                                             layout.GAIT_LATERAL_LIFT)
     assert legs[0, 0] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[0] + layout.LEG_ACTION_SCALE)
     assert legs[0, 1:] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[1:])
     assert wheels[0] == pytest.approx([0.5 * layout.WHEEL_ACTION_SCALE] * 4)
@@ -84,7 +85,8 @@ def test_feedforward_rolls_and_turns_at_the_command():
     # -0.35 rad/s, half stepped: gain 2.33 - 1.33 / 2 = 1.665 (left +1.0822 rad/s), half the
     # lean of -0.21 (-0.105 front), and a sweep of half the turn, A = -0.0257 at the front.
     legs, wheels = layout.actions_to_targets(np.zeros((4, 16)), np.array(
-        [[1.4, 0.0, 0.0], [0.0, 0.0, 0.15], [0.0, 0.0, 1.0], [0.0, 0.0, -0.35]]), np.zeros(4))
+        [[1.4, 0.0, 0.0], [0.0, 0.0, 0.15], [0.0, 0.0, 1.0], [0.0, 0.0, -0.35]]), np.zeros(4),
+        layout.GAIT_LATERAL_LIFT)
     assert wheels[0] == pytest.approx([10.0] * 4)
     assert legs[0] == pytest.approx(rc.DEFAULT_LEG_POSITIONS)
     left = np.array([leg[0] == "L" for leg in rc.LEGS])
@@ -101,14 +103,18 @@ def test_feedforward_rolls_and_turns_at_the_command():
     assert offsets[1][other] == pytest.approx(np.zeros(8))  # not lifted below 0.2 rad/s
 
 
+TROT_COMMANDS = np.array([[0.0, 0.6, 0.0], [0.0, 1.2, 0.0], [0.0, 0.1, 0.0], [1.0, 0.0, 0.15],
+                          [0.0, 0.0, 1.0]])
+TROT_PHASES = np.array([0.125, 0.0, 0.25, 0.3, 0.125])
+
+
 def test_trot_gait_by_hand():
+    # The lateral lift of the checkpoints before the fourteenth sitting, 0.25 (GAIT_LIFT).
     # v_y = 0.6 m/s: HAA sweep A = 3 x 0.6 x 0.3 / (4 x 0.459) = 0.294 rad, full lift 0.25.
     # At phase 0.125 the pair LF + RH is a quarter into its swing: HAA -A (1 - 2 x 0.25) =
     # -0.147, shortened by 0.25 sin(pi / 4) = 0.177 rad of HFE (front +, hind -) and twice
     # that of KFE; RF + LH are a quarter into their stance: HAA +0.147, not lifted.
-    offsets = layout.trot_gait(np.array([[0.0, 0.6, 0.0], [0.0, 1.2, 0.0], [0.0, 0.1, 0.0],
-                                         [1.0, 0.0, 0.15], [0.0, 0.0, 1.0]]),
-                               np.array([0.125, 0.0, 0.25, 0.3, 0.125]))
+    offsets = layout.trot_gait(TROT_COMMANDS, TROT_PHASES, lateral_lift=0.25)
     j = {name: i for i, name in enumerate(rc.LEG_JOINTS)}
     lf = [offsets[0, j[f"LF_{x}"]] for x in ("HAA", "HFE", "KFE")]
     rh = [offsets[0, j[f"RH_{x}"]] for x in ("HAA", "HFE", "KFE")]
@@ -130,6 +136,21 @@ def test_trot_gait_by_hand():
     assert layout.advance_phase(0.9) == pytest.approx((0.9 + 0.02 / 0.3) % 1.0)
 
 
+def test_the_lateral_lift_lifts_the_sideways_trot_only():
+    # A lateral lift of 0.5: the sideways rows lift twice as high as with 0.25 (0.5 sin(pi /
+    # 4) = 0.3536 rad of HFE a quarter into the swing; 0.25 at mid-swing for v_y = 0.1, half
+    # lifted), the sweeps are the same, and the turning trot keeps GAIT_LIFT (0.1768).
+    old = layout.trot_gait(TROT_COMMANDS, TROT_PHASES, lateral_lift=0.25)
+    new = layout.trot_gait(TROT_COMMANDS, TROT_PHASES, lateral_lift=0.5)
+    j = {name: i for i, name in enumerate(rc.LEG_JOINTS)}
+    assert new[0, j["LF_HFE"]] == pytest.approx(0.3536, abs=1e-4)
+    assert new[0, j["RH_KFE"]] == pytest.approx(0.7071, abs=1e-4)
+    assert new[2, j["LF_HFE"]] == pytest.approx(0.25)
+    haa = [j[f"{leg}_HAA"] for leg in rc.LEGS]
+    assert new[:, haa] == pytest.approx(old[:, haa])
+    assert new[4] == pytest.approx(old[4])
+
+
 def _zero_action_rates(env, commands: np.ndarray, friction: float, key: str, axis: int):
     """Mean of state[key][:, axis] over seconds 1-3 of zero action on flat ground, and the
     lowest base height on the way."""
@@ -145,12 +166,13 @@ def _zero_action_rates(env, commands: np.ndarray, friction: float, key: str, axi
 
 
 def test_zero_actions_step_sideways_on_the_prior(env):
-    # The lateral trot alone moves the base the commanded way at mu 0.8 (0.27 / -0.22 m/s for
-    # +-0.6 in the sixth sitting's measurement), payload and gains randomized, and it stays up.
+    # The lateral trot alone moves the base the commanded way at mu 0.8, payload and gains
+    # randomized, and it stays up: 0.36-0.82 / -0.55..-0.88 m/s for +-0.6 with the lateral
+    # lift of 0.5 (fourteenth sitting), where 0.25 moved these robots at 0.26-0.32 only.
     commands = np.tile([0.0, 0.6, 0.0], (8, 1))
     commands[4:, 1] = -0.6
     mean, lowest = _zero_action_rates(env, commands, 0.8, "v", 1)
-    assert np.all(mean[:4] > 0.15) and np.all(mean[4:] < -0.15), mean
+    assert np.all(mean[:4] > 0.33) and np.all(mean[4:] < -0.33), mean
     assert lowest > 0.38
 
 

@@ -104,3 +104,43 @@ def test_the_teacher_trains_on_mirrored_batches():
     assert resolve_callable(cfg["data_augmentation_func"]) is symmetry.augment
     off = TeacherTrainConfig(symmetry_augmentation=False)
     assert teacher_runner_cfg(off)["algorithm"]["symmetry_cfg"] is None
+
+
+def _mirror_batch(n: int):
+    """An rsl-rl Symmetry with the LLC's augmentation, a teacher-sized actor and an augmented
+    mini-batch of `n` samples (what PPO.update holds when it computes the mirror loss)."""
+    from types import SimpleNamespace
+
+    from rsl_rl.extensions import Symmetry
+    from rsl_rl.models import MLPModel
+
+    torch.manual_seed(0)
+    obs = TensorDict({"teacher": torch.randn(n, layout.TEACHER_OBS_DIM)}, batch_size=[n])
+    actor = MLPModel(obs, {"actor": ["teacher"]}, "actor", layout.NUM_ACTIONS,
+                     hidden_dims=[64, 32], activation="elu")
+    sym = Symmetry(env=None, data_augmentation_func=symmetry.augment,
+                   use_data_augmentation=True)
+    return sym, actor, SimpleNamespace(observations=symmetry.augment(obs=obs)[0])
+
+
+def test_the_logged_mirror_error_is_rsl_rls_on_a_slice_without_autograd():
+    n = symmetry.LOGGED_MIRROR_SAMPLES
+    sym, actor, batch = _mirror_batch(3 * n)
+    # rsl-rl's own value on the first n samples and their mirror images
+    head = TensorDict({"teacher": torch.cat([batch.observations["teacher"][:n],
+                                             batch.observations["teacher"][3 * n:4 * n]])},
+                      batch_size=[2 * n])
+    expected = sym.compute_loss(actor, type(batch)(observations=head), n)
+    symmetry.log_mirror_error_cheaply(sym)
+    cheap = sym.compute_loss(actor, batch, 3 * n)
+    assert cheap.item() > 1e-4  # a random actor is not symmetric
+    assert cheap.item() == pytest.approx(expected.item(), rel=1e-5)
+    assert not cheap.requires_grad
+
+
+def test_a_mirror_loss_that_trains_is_left_to_rsl_rl():
+    sym, _, _ = _mirror_batch(8)
+    sym.use_mirror_loss = True
+    own = sym.compute_loss
+    symmetry.log_mirror_error_cheaply(sym)
+    assert sym.compute_loss == own

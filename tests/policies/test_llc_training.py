@@ -9,7 +9,7 @@ import torch
 from rsl_rl.models import MLPModel
 from tensordict import TensorDict
 
-from policies.checkpoints import CheckpointError, load_checkpoint, save_checkpoint
+from policies.checkpoints import CHECKPOINT_DIR, CheckpointError, load_checkpoint, save_checkpoint
 from policies.llc import layout
 from policies.llc.policy import LLCPolicy
 from policies.llc.train import (
@@ -23,6 +23,7 @@ from policies.llc.train import (
     train_student,
     train_teacher,
     training_state_path,
+    with_gait_prior_of,
     with_overrides,
     with_reward_scales,
 )
@@ -98,7 +99,7 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
 
     # resuming with another teacher distils from that one, not from the teacher stored in the
     # student's training state (rsl-rl's load restores it)
-    first = load_checkpoint(teacher_out, layout.layout_signature())
+    first = load_checkpoint(teacher_out, layout.expected_signature)
     moved = {k: v + 0.25 if v.is_floating_point() else v for k, v in first["state_dict"].items()}
     other_teacher = tmp_path / "other_teacher.pt"
     save_checkpoint(other_teacher, moved, first["architecture"], layout.layout_signature(),
@@ -164,3 +165,27 @@ def test_reward_scales_are_set_by_name_and_unknown_names_refused():
     with pytest.raises(ValueError, match="unknown reward term.*wheel_power; the terms are "
                        "action_smoothness, "):
         with_reward_scales(cfg, {"wheel_power": 1.0})
+
+
+def test_a_checkpoint_carries_its_gait_prior(tmp_path):
+    # the committed pair predates the lateral lift as a parameter: it trotted with GAIT_LIFT
+    committed = load_checkpoint(CHECKPOINT_DIR / "llc_teacher.pt", layout.expected_signature)
+    assert layout.lateral_lift_of(committed["layout"]) is None
+    assert LLCPolicy.load("llc-teacher").lateral_lift == layout.GAIT_LIFT == 0.25
+    assert LLCPolicy.load("llc").lateral_lift == 0.25
+    student = with_gait_prior_of(StudentTrainConfig(), committed["layout"])
+    assert student.env.gait_lateral_lift == 0.25
+    assert TeacherTrainConfig().env.gait_lateral_lift == layout.GAIT_LATERAL_LIFT == 0.5
+
+    # one trained with another lateral lift runs with its own ...
+    lifted = tmp_path / "llc_teacher.pt"
+    save_checkpoint(lifted, committed["state_dict"], committed["architecture"],
+                    layout.layout_signature(0.5), {"kind": "llc_teacher"})
+    assert LLCPolicy(lifted).lateral_lift == 0.5
+    # ... but every other part of the prior is the code's
+    other = layout.layout_signature(0.5)
+    other["leg_feedforward"]["trot_gait"]["lift"] = 0.3
+    save_checkpoint(lifted, committed["state_dict"], committed["architecture"], other,
+                    {"kind": "llc_teacher"})
+    with pytest.raises(CheckpointError, match=r"trot_gait\.lift: file has 0\.3, code has 0\.25"):
+        LLCPolicy(lifted)
