@@ -47,6 +47,10 @@ def parse_widths(text: str) -> tuple[int, ...]:
     return widths
 
 
+# rad of HFE at mid-swing; the knee bends twice that, and 0.8 already folds it by 1.6 rad
+MAX_LATERAL_LIFT = 0.8
+
+
 @train_app.command("llc-teacher")
 def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: Hours = 2.0,
                 run_dir: RunDir = None, out: Out = None, fresh: Fresh = False,
@@ -60,6 +64,9 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 reward: Annotated[list[str] | None, typer.Option(
                     "--reward", help="NAME=SCALE: the scale of a reward term (repeatable), "
                     "e.g. wheel_power_circulation=3e-3.")] = None,
+                lateral_lift: Annotated[float | None, typer.Option(
+                    "--lateral-lift", help="Lift of the sideways trot's swing legs, rad of HFE "
+                    "(default 0.25); a resumed run keeps its checkpoint's.")] = None,
                 as_json: JsonOption = False) -> None:
     """Privileged teacher MLP with PPO on the parameterized terrains."""
     from policies.checkpoints import CheckpointError
@@ -76,6 +83,11 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         cfg = with_reward_scales(cfg, parse_scales(reward or []))
         if hidden_dims is not None:
             changes["hidden_dims"] = parse_widths(hidden_dims)
+        if lateral_lift is not None:
+            if not 0.0 <= lateral_lift <= MAX_LATERAL_LIFT:
+                raise ValueError(f"--lateral-lift {lateral_lift}: expected 0 to "
+                                 f"{MAX_LATERAL_LIFT} rad of HFE")
+            cfg = with_overrides(cfg, gait_lateral_lift=lateral_lift)
     except ValueError as err:
         fail(str(err))
     if iterations is not None:

@@ -84,9 +84,10 @@ class LLCEnvConfig:
     # 2.5 keeps the bench grid's corners (2.5 m/s at 1 rad/s).
     max_turn_acceleration: float = 2.5
     knee_threshold: float = 0.2  # rad, soft limit distance from straight
-    # the lateral trot's lift (layout.GAIT_LATERAL_LIFT): a policy's own, so the bench and a
-    # resumed run set it from the checkpoint (0.25 for those from before the fourteenth sitting)
-    gait_lateral_lift: float = layout.GAIT_LATERAL_LIFT
+    # rad, the lateral trot's lift (layout.trot_gait): a policy's own, so the bench, a student
+    # and a resumed run take it from the checkpoint. 0.5 moved zero action at 0.53 m/s for
+    # 0.6 sideways where GAIT_LIFT moved it at 0.25 (docs/llc.md, "Lateral lift").
+    gait_lateral_lift: float = layout.GAIT_LIFT
     # Command curriculum: commands are drawn from scale x the full ranges; the scale grows by
     # a step whenever finished episodes track well on average, and shrinks when they do not.
     command_scale_start: float = 0.5

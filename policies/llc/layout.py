@@ -50,12 +50,12 @@ _FRONT_SIGN = np.array([1.0 if leg[1] == "F" else -1.0 for leg in rc.LEGS])
 # 0.38 / -0.40 with 0.35, 0.53 / -0.54 with 0.45 and 0.68 / -0.60 with 0.55, none falling;
 # every teacher trained on 0.25 stepped at ~0.3 m/s. A higher lift in the turning trot
 # over-turned (1.32 rad/s for 1 in place) and slowed it at speed (0.8 m/s for 2 at -1 rad/s
-# against 1.3), so the lateral lift is its own parameter (fourteenth sitting).
+# against 1.3), so the lateral lift is its own parameter (fourteenth sitting): a policy's own
+# (`LLCEnvConfig.gait_lateral_lift`, `citynav train llc-teacher --lateral-lift`), recorded in
+# its checkpoint's layout; GAIT_LIFT by default and for the committed pair, whose
+# checkpoints predate the parameter.
 GAIT_PERIOD_S = 0.3
-GAIT_LIFT = 0.25  # rad of HFE (twice that of KFE) at mid-swing of the turning trot
-# ... of the lateral trot, for policies trained from the fourteenth sitting on. A checkpoint
-# carries its own in its layout; one without it was trained with GAIT_LIFT.
-GAIT_LATERAL_LIFT = 0.5
+GAIT_LIFT = 0.25  # rad of HFE (twice that of KFE) at mid-swing
 GAIT_HAA_GAIN = 3.0
 GAIT_MAX_HAA = 0.35  # rad; the HAA range is +-0.6
 GAIT_FULL_SPEED = 0.2  # m/s of |v_y| for the full lift
@@ -146,7 +146,7 @@ def phase_features(phase: np.ndarray) -> np.ndarray:
 def trot_gait(commands: np.ndarray, phase: np.ndarray, lateral_lift: float) -> np.ndarray:
     """(n, 3) commands and (n,) gait phases -> (n, 12) leg offsets of the trot that steps
     sideways and turns (see GAIT_PERIOD_S and TURN_GAIT_START); `lateral_lift` is the
-    policy's (see GAIT_LATERAL_LIFT)."""
+    policy's lift of the sideways trot (the turning trot lifts by GAIT_LIFT)."""
     v_y, stepping_turn = commands[:, 1:2], turn_gait_fraction(commands)
     # (n, 4) sideways speed of each hip, of the turn only where it is stepped
     hip_speed = v_y + stepping_turn * commands[:, 2:3] * WHEEL_X
@@ -181,7 +181,7 @@ def actions_to_targets(actions: np.ndarray, commands: np.ndarray, phase: np.ndar
                        lateral_lift: float) -> tuple[np.ndarray, np.ndarray]:
     """(n, 16) policy actions, (n, 3) commands and (n,) gait phases -> (leg position targets
     (n, 12), wheel velocity targets (n, 4)): legs around the prior posture and gait, wheels
-    around the skid-steer prior. `lateral_lift` is the policy's (GAIT_LATERAL_LIFT)."""
+    around the skid-steer prior. `lateral_lift` is the policy's (see trot_gait)."""
     legs = leg_feedforward(commands, phase, lateral_lift) + LEG_ACTION_SCALE * actions[:, :12]
     wheels = wheel_feedforward(commands) + WHEEL_ACTION_SCALE * actions[:, 12:]
     return legs, wheels
@@ -216,7 +216,7 @@ def expected_signature(found: dict) -> dict:
     return layout_signature(lateral_lift_of(found))
 
 
-def layout_signature(lateral_lift: float | None = GAIT_LATERAL_LIFT) -> dict:
+def layout_signature(lateral_lift: float | None = GAIT_LIFT) -> dict:
     """What a checkpoint must agree with to be loaded (see checkpoints.py). A policy's gait
     prior is its own: `lateral_lift` None is the layout of the checkpoints from before it was
     a parameter (their lateral trot lifted by GAIT_LIFT)."""

@@ -23,6 +23,7 @@ def test_reward_scales_and_widths_parse():
 @pytest.mark.parametrize("args, reason", [
     (["--reward", "wheel_fight=1"], "unknown reward term(s) wheel_fight; the terms are"),
     (["--hidden-dims", "256,x"], "--hidden-dims '256,x': expected layer widths"),
+    (["--lateral-lift", "1.2"], "--lateral-lift 1.2: expected 0 to 0.8 rad of HFE"),
 ])
 def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     result = CliRunner().invoke(app, ["train", "llc-teacher", "--run-dir", str(tmp_path / "run"),

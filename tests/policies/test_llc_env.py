@@ -67,7 +67,7 @@ def test_action_scaling_to_targets():
     actions[0, 0] = 1.0
     actions[0, 12:] = 0.5
     legs, wheels = layout.actions_to_targets(actions, np.zeros((1, 3)), np.zeros(1),
-                                             layout.GAIT_LATERAL_LIFT)
+                                             layout.GAIT_LIFT)
     assert legs[0, 0] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[0] + layout.LEG_ACTION_SCALE)
     assert legs[0, 1:] == pytest.approx(rc.DEFAULT_LEG_POSITIONS[1:])
     assert wheels[0] == pytest.approx([0.5 * layout.WHEEL_ACTION_SCALE] * 4)
@@ -86,7 +86,7 @@ def test_feedforward_rolls_and_turns_at_the_command():
     # lean of -0.21 (-0.105 front), and a sweep of half the turn, A = -0.0257 at the front.
     legs, wheels = layout.actions_to_targets(np.zeros((4, 16)), np.array(
         [[1.4, 0.0, 0.0], [0.0, 0.0, 0.15], [0.0, 0.0, 1.0], [0.0, 0.0, -0.35]]), np.zeros(4),
-        layout.GAIT_LATERAL_LIFT)
+        layout.GAIT_LIFT)
     assert wheels[0] == pytest.approx([10.0] * 4)
     assert legs[0] == pytest.approx(rc.DEFAULT_LEG_POSITIONS)
     left = np.array([leg[0] == "L" for leg in rc.LEGS])
@@ -165,14 +165,16 @@ def _zero_action_rates(env, commands: np.ndarray, friction: float, key: str, axi
     return np.mean(rates, axis=0), np.min(height)
 
 
-def test_zero_actions_step_sideways_on_the_prior(env):
+@pytest.mark.parametrize("lift, slowest", [(0.25, 0.15), (0.5, 0.33)])
+def test_zero_actions_step_sideways_on_the_prior(lift, slowest):
     # The lateral trot alone moves the base the commanded way at mu 0.8, payload and gains
-    # randomized, and it stays up: 0.36-0.82 / -0.55..-0.88 m/s for +-0.6 with the lateral
-    # lift of 0.5 (fourteenth sitting), where 0.25 moved these robots at 0.26-0.32 only.
+    # randomized, and it stays up: 0.26-0.32 m/s either way for +-0.6 with the lift of 0.25,
+    # 0.36-0.88 with 0.5 (fourteenth sitting).
+    env = LLCEnv(LLCEnvConfig(num_envs=8, num_threads=1, gait_lateral_lift=lift))
     commands = np.tile([0.0, 0.6, 0.0], (8, 1))
     commands[4:, 1] = -0.6
     mean, lowest = _zero_action_rates(env, commands, 0.8, "v", 1)
-    assert np.all(mean[:4] > 0.33) and np.all(mean[4:] < -0.33), mean
+    assert np.all(mean[:4] > slowest) and np.all(mean[4:] < -slowest), mean
     assert lowest > 0.38
 
 

@@ -175,7 +175,7 @@ def test_a_checkpoint_carries_its_gait_prior(tmp_path):
     assert LLCPolicy.load("llc").lateral_lift == 0.25
     student = with_gait_prior_of(StudentTrainConfig(), committed["layout"])
     assert student.env.gait_lateral_lift == 0.25
-    assert TeacherTrainConfig().env.gait_lateral_lift == layout.GAIT_LATERAL_LIFT == 0.5
+    assert TeacherTrainConfig().env.gait_lateral_lift == layout.GAIT_LIFT  # reproducible
 
     # one trained with another lateral lift runs with its own ...
     lifted = tmp_path / "llc_teacher.pt"
