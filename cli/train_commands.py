@@ -57,6 +57,10 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 widen_from: Annotated[Path | None, typer.Option(
                     "--widen-from", help="Start from this teacher checkpoint (and its training "
                     "state), trained before observation terms were added.")] = None,
+                new_stage_from: Annotated[Path | None, typer.Option(
+                    "--new-stage-from", help="Start a new stage (its own wall-clock budget) "
+                    "from this teacher checkpoint and its training state, with this "
+                    "command's --lateral-lift.")] = None,
                 hidden_dims: Annotated[str | None, typer.Option(
                     "--hidden-dims", help="Actor and critic MLP widths, e.g. 256,128,64 "
                     "(default 512,256,128).")] = None,
@@ -66,7 +70,7 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "e.g. wheel_power_circulation=3e-3.")] = None,
                 lateral_lift: Annotated[float | None, typer.Option(
                     "--lateral-lift", help="Lift of the sideways trot's swing legs, rad of HFE "
-                    "(default 0.25); a resumed run keeps its checkpoint's.")] = None,
+                    "(default 0.25); a resumed or widened run keeps its checkpoint's.")] = None,
                 as_json: JsonOption = False) -> None:
     """Privileged teacher MLP with PPO on the parameterized terrains."""
     from policies.checkpoints import CheckpointError
@@ -97,8 +101,8 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
     cfg = replace(cfg, **changes)
     try:
         summary = train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh,
-                                widen_from=widen_from)
-    except CheckpointError as err:
+                                widen_from=widen_from, new_stage_from=new_stage_from)
+    except (CheckpointError, ValueError) as err:
         fail(str(err))
     emit(summary, as_json)
 

@@ -53,12 +53,16 @@ _FRONT_SIGN = np.array([1.0 if leg[1] == "F" else -1.0 for leg in rc.LEGS])
 # against 1.3), so the lateral lift is its own parameter (fourteenth sitting): a policy's own
 # (`LLCEnvConfig.gait_lateral_lift`, `citynav train llc-teacher --lateral-lift`), recorded in
 # its checkpoint's layout; GAIT_LIFT by default and for the committed pair, whose
-# checkpoints predate the parameter.
+# checkpoints predate the parameter. With a lift of 0.5 the cells that add +-1 rad/s to v_y
+# tracked worse (0.37 -> 0.47-0.50 m/s): the larger lift won there too, so since the
+# fifteenth sitting the lateral lift blends into GAIT_LIFT as the turning trot fades in (the
+# same prior for a lift of GAIT_LIFT).
 GAIT_PERIOD_S = 0.3
 GAIT_LIFT = 0.25  # rad of HFE (twice that of KFE) at mid-swing
 GAIT_HAA_GAIN = 3.0
 GAIT_MAX_HAA = 0.35  # rad; the HAA range is +-0.6
 GAIT_FULL_SPEED = 0.2  # m/s of |v_y| for the full lift
+LATERAL_LIFT_WHILE_TURNING = "blends into the turning trot's lift as that fades in"
 # Stepping turns (docs/llc.md, "Turning trot", ninth sitting). Rolling, the robot turns only by
 # scrubbing its wheels sideways, and every teacher learned to cancel most of the skid-steer
 # prior instead (residuals of -3.4..-5.3 rad/s against the +-4.3 differential, hips against
@@ -146,14 +150,16 @@ def phase_features(phase: np.ndarray) -> np.ndarray:
 def trot_gait(commands: np.ndarray, phase: np.ndarray, lateral_lift: float) -> np.ndarray:
     """(n, 3) commands and (n,) gait phases -> (n, 12) leg offsets of the trot that steps
     sideways and turns (see GAIT_PERIOD_S and TURN_GAIT_START); `lateral_lift` is the
-    policy's lift of the sideways trot (the turning trot lifts by GAIT_LIFT)."""
+    policy's lift of the sideways trot, which becomes GAIT_LIFT, the turning trot's, as the
+    turn is stepped."""
     v_y, stepping_turn = commands[:, 1:2], turn_gait_fraction(commands)
     # (n, 4) sideways speed of each hip, of the turn only where it is stepped
     hip_speed = v_y + stepping_turn * commands[:, 2:3] * WHEEL_X
     sweep = np.clip(GAIT_HAA_GAIN * hip_speed * GAIT_PERIOD_S / (4 * LEG_LENGTH),
                     -GAIT_MAX_HAA, GAIT_MAX_HAA)
     sideways = np.clip(np.abs(v_y) / GAIT_FULL_SPEED, 0.0, 1.0)
-    lift = np.maximum(lateral_lift * sideways, GAIT_LIFT * stepping_turn)
+    sideways_lift = lateral_lift + (GAIT_LIFT - lateral_lift) * stepping_turn
+    lift = np.maximum(sideways_lift * sideways, GAIT_LIFT * stepping_turn)
     leg_phase = (np.asarray(phase, float)[:, None] - _PAIR_OFFSET) % 1.0  # (n, 4)
     swing = leg_phase < 0.5
     progress = np.where(swing, leg_phase, leg_phase - 0.5) / 0.5
@@ -226,6 +232,7 @@ def layout_signature(lateral_lift: float | None = GAIT_LIFT) -> dict:
             "turn_full": TURN_GAIT_FULL}
     if lateral_lift is not None:
         trot["lateral_lift"] = lateral_lift
+        trot["lateral_lift_while_turning"] = LATERAL_LIFT_WHILE_TURNING
     return {"student_terms": [list(t) for t in STUDENT_TERMS],
             "teacher_terms": [list(t) for t in TEACHER_TERMS],
             "num_actions": NUM_ACTIONS, "leg_action_scale": LEG_ACTION_SCALE,

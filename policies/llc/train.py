@@ -226,11 +226,12 @@ def _on_all_cores(update):
 
 def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
            seed: tuple[Path, Path] | None = None, after_resume=None,
-           sitting: dict | None = None) -> dict:
+           sitting: dict | None = None, seed_starts_a_stage: bool = False) -> dict:
     """Chunks of `save_interval` iterations until done or out of wall-clock; export each.
-    `seed` (training state, policy checkpoint) starts a run that has nothing to resume from;
-    `after_resume(runner)` runs once a saved state is loaded; `sitting` goes into this
-    sitting's entry of the metadata."""
+    `seed` (training state, policy checkpoint) starts a run that has nothing to resume from,
+    going on with its stage or, `seed_starts_a_stage`, starting a new one (whose wall-clock
+    budget starts at zero); `after_resume(runner)` runs once a saved state is loaded;
+    `sitting` goes into this sitting's entry of the metadata."""
     runner.alg.update = _on_all_cores(runner.alg.update)
     latest = _latest(run_dir) if resume else None
     if latest is None and seed is not None:
@@ -255,8 +256,9 @@ def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
             after_resume(runner)
     start = time.time()
     env_steps_per_it = cfg.num_steps_per_env * cfg.env.num_envs
-    sittings = [] if latest is None else _earlier_sittings(
-        seed[1] if seed is not None and latest == seed[0] else out)
+    from_seed = seed is not None and latest == seed[0]
+    sittings = [] if latest is None or (from_seed and seed_starts_a_stage) else (
+        _earlier_sittings(seed[1] if from_seed else out))
     this_sitting = {"command": _command_line(),
                     "start_iteration": runner.current_learning_iteration, **(sitting or {})}
     earlier_s = sum(x["wall_clock_s"] for x in sittings)
@@ -313,7 +315,8 @@ def start_at_prior(actor: torch.nn.Module) -> None:
 
 def widened_seed(source: Path, run_dir: Path) -> Path:
     """The training state beside the teacher checkpoint `source`, widened to the code's
-    teacher layout (policies/llc/widen.py) and written into the run folder."""
+    teacher layout (policies/llc/widen.py; the same state where the layout is the same) and
+    written into the run folder."""
     from policies.checkpoints import CheckpointError
     from policies.llc.widen import WidenError, widen_training_state
 
@@ -331,27 +334,50 @@ def widened_seed(source: Path, run_dir: Path) -> Path:
     return seed
 
 
+def earlier_stages(source: Path) -> list[dict]:
+    """The stages that trained the teacher checkpoint `source`, its own the last: what a new
+    stage started from it records."""
+    meta = _metadata(source)
+    own = {"checkpoint": str(source), "code_version": meta.get("code_version"),
+           "iterations": meta.get("iterations"), "env_steps": meta.get("env_steps"),
+           "wall_clock_s": meta.get("wall_clock_s"),
+           "lateral_lift": layout.policy_lateral_lift(meta.get("layout", {})),
+           "sittings": meta.get("sittings", [])}
+    return [*meta.get("earlier_stages", []), own]
+
+
 def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = None,
-                  resume: bool = True, widen_from: Path | None = None) -> dict:
-    """PPO on the teacher; `widen_from` (a teacher checkpoint of a layout with fewer
-    observation terms) seeds a run that has nothing of its own to resume from."""
+                  resume: bool = True, widen_from: Path | None = None,
+                  new_stage_from: Path | None = None) -> dict:
+    """PPO on the teacher. A run with nothing of its own to resume from may start from a
+    teacher checkpoint's training state: `widen_from` (one of a layout with fewer
+    observation terms) goes on with its stage and gait prior; `new_stage_from` starts a new
+    stage, with its own wall-clock budget and cfg's gait prior, on from the source's
+    iterations, curricula and optimizer."""
     torch.set_num_threads(1)  # both cores step MuJoCo; torch on one thread avoids a 25x slowdown
+    if widen_from is not None and new_stage_from is not None:
+        raise ValueError("a run goes on from one teacher: widen_from or new_stage_from")
     if not resume:
         set_aside_earlier_run(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
     out = out or CHECKPOINT_DIR / "llc_teacher.pt"
     own = _latest(run_dir) is not None and resume
-    seed = None
-    if widen_from is not None and own:
+    source_checkpoint = widen_from if widen_from is not None else new_stage_from
+    seed, stages = None, []
+    if source_checkpoint is not None and own:
         log.info("the run folder has checkpoints of its own: resuming those, not %s",
-                 widen_from)
-    elif widen_from is not None:  # before building the env: a bad source fails at once
-        seed = (widened_seed(Path(widen_from), run_dir), Path(widen_from))
+                 source_checkpoint)
+    elif source_checkpoint is not None:  # before building the env: a bad source fails at once
+        seed = (widened_seed(Path(source_checkpoint), run_dir), Path(source_checkpoint))
     # a run that goes on trains with the gait prior it was trained with so far
     goes_on = resume and (own or training_state_path(out).is_file())
-    source = seed[1] if seed else (out if goes_on else None)
-    if source is not None and source.is_file():
-        cfg = with_gait_prior_of(cfg, _metadata(source).get("layout", {}))
+    if seed is not None and new_stage_from is not None:
+        stages = earlier_stages(seed[1])
+    else:
+        source = seed[1] if seed else (out if goes_on else None)
+        if source is not None and source.is_file():
+            cfg = with_gait_prior_of(cfg, _metadata(source).get("layout", {}))
+            stages = _metadata(source).get("earlier_stages", [])
     env = LLCEnv(cfg.env)
     runner = OnPolicyRunner(env, teacher_runner_cfg(cfg), log_dir=str(run_dir))
     log_mirror_error_cheaply(runner.alg.symmetry)
@@ -364,9 +390,10 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
                         layout.layout_signature(cfg.env.gait_lateral_lift),
                         {"kind": "llc_teacher", "command": _command_line(),
                          "config": asdict(cfg), "curriculum": env.curriculum_state(),
-                         **progress})
+                         **progress, **({"earlier_stages": stages} if stages else {})})
 
-    return _train(runner, cfg, run_dir, out, export, resume, seed)
+    return _train(runner, cfg, run_dir, out, export, resume, seed,
+                  seed_starts_a_stage=new_stage_from is not None)
 
 
 def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = None,

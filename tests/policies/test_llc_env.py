@@ -151,6 +151,20 @@ def test_the_lateral_lift_lifts_the_sideways_trot_only():
     assert new[4] == pytest.approx(old[4])
 
 
+def test_the_lateral_lift_blends_into_the_turning_trots_while_turning():
+    # v_y = 0.6 with omega_z 0.35 rad/s (the turning trot half in, (0.35 - 0.2) / 0.3) and 1
+    # (all in), a quarter into the swing of LF + RH. A lateral lift of 0.5 becomes 0.5 + (0.25
+    # - 0.5) 0.5 = 0.375 (0.375 sin(pi / 4) = 0.2652 rad of HFE), then GAIT_LIFT (0.1768);
+    # 0.25 lifts 0.25 throughout (0.1768), as before the blend.
+    commands = np.array([[0.0, 0.6, 0.0], [0.0, 0.6, 0.35], [0.0, 0.6, 1.0]])
+    phases = np.full(3, 0.125)
+    lf_hfe = rc.LEG_JOINTS.index("LF_HFE")
+    blended = layout.trot_gait(commands, phases, lateral_lift=0.5)[:, lf_hfe]
+    assert blended == pytest.approx([0.3536, 0.2652, 0.1768], abs=1e-4)
+    assert layout.trot_gait(commands, phases, lateral_lift=0.25)[:, lf_hfe] == pytest.approx(
+        [0.1768] * 3, abs=1e-4)
+
+
 def _zero_action_rates(env, commands: np.ndarray, friction: float, key: str, axis: int):
     """Mean of state[key][:, axis] over seconds 1-3 of zero action on flat ground, and the
     lowest base height on the way."""

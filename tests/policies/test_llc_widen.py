@@ -122,3 +122,27 @@ def test_a_teacher_trained_without_the_gait_clock_goes_on_with_it(tmp_path):
         source.with_suffix(".json").write_text(json.dumps(meta))
         with pytest.raises(CheckpointError, match=f"cannot widen to this layout: .*{message}"):
             train_teacher(cfg, tmp_path / "another_run", out, widen_from=source)
+
+
+def test_a_new_stage_goes_on_from_a_teacher_with_its_own_budget_and_lift(tmp_path):
+    cfg = with_overrides(replace(TeacherTrainConfig(), iterations=2, save_interval=1,
+                                 num_steps_per_env=4), num_envs=8, num_threads=1)
+    source = tmp_path / "stage1" / "llc_teacher.pt"
+    train_teacher(cfg, tmp_path / "stage1_run", source)
+    first = json.loads(source.with_suffix(".json").read_text())
+    # the source's stage has spent its budget: going on with it trains no more iterations
+    spent = replace(cfg, iterations=4, stage_budget_s=first["wall_clock_s"] - 1e-3)
+    assert train_teacher(spent, tmp_path / "widened_run", tmp_path / "w.pt",
+                         widen_from=source)["iterations"] == 2
+    out = tmp_path / "stage2" / "llc_teacher.pt"
+    summary = train_teacher(with_overrides(replace(spent, iterations=3), gait_lateral_lift=0.5),
+                            tmp_path / "stage2_run", out, new_stage_from=source)
+    assert summary["iterations"] == 3  # on from the source's two, on a budget of its own
+    meta = json.loads(out.with_suffix(".json").read_text())
+    assert [x["start_iteration"] for x in meta["sittings"]] == [2]
+    assert meta["earlier_stages"][0]["iterations"] == 2
+    assert meta["earlier_stages"][0]["lateral_lift"] == 0.25
+    assert meta["earlier_stages"][0]["sittings"] == first["sittings"]
+    assert layout.lateral_lift_of(meta["layout"]) == 0.5
+    with pytest.raises(ValueError, match="widen_from or new_stage_from"):
+        train_teacher(cfg, tmp_path / "r", out, widen_from=source, new_stage_from=source)
