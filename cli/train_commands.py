@@ -111,12 +111,16 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
 def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: Hours = 2.0,
                 run_dir: RunDir = None, out: Out = None, fresh: Fresh = False,
                 teacher: Annotated[Path | None, typer.Option(help="Teacher checkpoint.")] = None,
+                new_stage_from: Annotated[Path | None, typer.Option(
+                    "--new-stage-from", help="Start a new stage (its own wall-clock budget) "
+                    "from this student checkpoint and its training state.")] = None,
                 learning_rate: Annotated[float | None, typer.Option(
                     "--learning-rate", help="Adam's rate, also for a resumed run (default "
                     "1e-3).")] = None,
                 learning_epochs: LearningEpochs = None,
                 as_json: JsonOption = False) -> None:
     """GRU student distilled from the teacher with DAgger on noisy observations."""
+    from policies.checkpoints import CheckpointError
     from policies.llc.train import StudentTrainConfig, train_student, with_overrides
 
     cfg = with_overrides(StudentTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
@@ -131,4 +135,9 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         changes["num_learning_epochs"] = learning_epochs
     if changes:
         cfg = replace(cfg, **changes)
-    emit(train_student(cfg, run_dir or RUNS / "llc_student", out, resume=not fresh), as_json)
+    try:
+        summary = train_student(cfg, run_dir or RUNS / "llc_student", out, resume=not fresh,
+                                new_stage_from=new_stage_from)
+    except CheckpointError as err:
+        fail(str(err))
+    emit(summary, as_json)

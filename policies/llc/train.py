@@ -18,7 +18,7 @@ from pathlib import Path
 import torch
 from rsl_rl.runners import DistillationRunner, OnPolicyRunner
 
-from policies.checkpoints import CHECKPOINT_DIR, save_checkpoint
+from policies.checkpoints import CHECKPOINT_DIR, CheckpointError, load_checkpoint, save_checkpoint
 from policies.llc import layout
 from policies.llc.config import LLCEnvConfig, RewardScales
 from policies.llc.env import LLCEnv
@@ -317,7 +317,6 @@ def widened_seed(source: Path, run_dir: Path) -> Path:
     """The training state beside the teacher checkpoint `source`, widened to the code's
     teacher layout (policies/llc/widen.py; the same state where the layout is the same) and
     written into the run folder."""
-    from policies.checkpoints import CheckpointError
     from policies.llc.widen import WidenError, widen_training_state
 
     state_path, old = training_state_path(source), _metadata(source).get("layout")
@@ -397,9 +396,10 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
 
 
 def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = None,
-                  resume: bool = True) -> dict:
-    from policies.checkpoints import load_checkpoint
-
+                  resume: bool = True, new_stage_from: Path | None = None) -> dict:
+    """DAgger on the student from cfg's teacher. `new_stage_from` (a student checkpoint with
+    its training state) starts a new stage from it, with its own wall-clock budget, for a
+    run that has nothing of its own to resume from."""
     torch.set_num_threads(1)
     teacher_path = Path(cfg.teacher_checkpoint)
     teacher = load_checkpoint(teacher_path, layout.expected_signature)
@@ -407,12 +407,24 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
     if not resume:
         set_aside_earlier_run(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
+    out = out or CHECKPOINT_DIR / "llc_student.pt"
+    own = _latest(run_dir) is not None and resume
+    seed, stages = None, []
+    if new_stage_from is not None and own:
+        log.info("the run folder has checkpoints of its own: resuming those, not %s",
+                 new_stage_from)
+    elif new_stage_from is not None:
+        state = training_state_path(Path(new_stage_from))
+        if not state.is_file():
+            raise CheckpointError(f"{new_stage_from}: a new stage needs its {state.name}")
+        seed, stages = (state, Path(new_stage_from)), earlier_stages(Path(new_stage_from))
+    elif resume and (own or training_state_path(out).is_file()):
+        stages = _metadata(out).get("earlier_stages", [])
     env = LLCEnv(cfg.env)
     runner = DistillationRunner(env, student_runner_cfg(cfg, teacher["architecture"]),
                                 log_dir=str(run_dir))
-    out = out or CHECKPOINT_DIR / "llc_student.pt"
-    fresh = _latest(run_dir) is None and not training_state_path(out).is_file()
-    if fresh or not resume:
+    fresh = not own and not training_state_path(out).is_file()
+    if seed is None and (fresh or not resume):
         runner.alg.load({"actor_state_dict": teacher["state_dict"]}, None, strict=True)
         # distil on what the teacher was trained on at the end: its open terrain levels and
         # command ranges, not flat ground and half-range commands
@@ -437,11 +449,13 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
                         layout.layout_signature(cfg.env.gait_lateral_lift),
                         {"kind": "llc_student", "command": _command_line(),
                          "config": asdict(cfg), "teacher": cfg.teacher_checkpoint,
-                         "teacher_iterations": teacher_iterations, **progress})
+                         "teacher_iterations": teacher_iterations, **progress,
+                         **({"earlier_stages": stages} if stages else {})})
 
-    return _train(runner, cfg, run_dir, out, export, resume,
+    return _train(runner, cfg, run_dir, out, export, resume, seed,
                   after_resume=distil_from_the_configured_teacher,
-                  sitting={"teacher_iterations": teacher_iterations})
+                  sitting={"teacher_iterations": teacher_iterations},
+                  seed_starts_a_stage=seed is not None)
 
 
 def _teacher_curriculum(teacher_checkpoint: Path) -> dict | None:

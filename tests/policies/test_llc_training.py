@@ -117,6 +117,16 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     sittings = json.loads(student_out.with_suffix(".json").read_text())["sittings"]
     assert [(x["start_iteration"], x["teacher_iterations"]) for x in sittings] == [(0, 4),
                                                                                  (2, 99)]
+    # ... but a new stage from it has a budget of its own and records the stage before
+    stage2 = tmp_path / "stage2" / "llc_student.pt"
+    assert train_student(replace(student_cfg, iterations=4), tmp_path / "stage2_run", stage2,
+                         new_stage_from=student_out)["iterations"] == 4
+    meta = json.loads(stage2.with_suffix(".json").read_text())
+    assert [x["start_iteration"] for x in meta["sittings"]] == [3]
+    assert [x["iterations"] for x in meta["earlier_stages"]] == [3]
+    assert meta["earlier_stages"][0]["sittings"] == sittings
+    with pytest.raises(CheckpointError, match="a new stage needs its other_teacher_training"):
+        train_student(student_cfg, tmp_path / "r", stage2, new_stage_from=other_teacher)
 
 
 def test_a_chunk_is_cut_to_what_is_left_of_the_stage_budget():

@@ -129,9 +129,11 @@ def test_a_new_stage_goes_on_from_a_teacher_with_its_own_budget_and_lift(tmp_pat
                                  num_steps_per_env=4), num_envs=8, num_threads=1)
     source = tmp_path / "stage1" / "llc_teacher.pt"
     train_teacher(cfg, tmp_path / "stage1_run", source)
+    # say its stage took 7000 s of the 7200: going on with it trains no more iterations
     first = json.loads(source.with_suffix(".json").read_text())
-    # the source's stage has spent its budget: going on with it trains no more iterations
-    spent = replace(cfg, iterations=4, stage_budget_s=first["wall_clock_s"] - 1e-3)
+    first["sittings"][0]["wall_clock_s"] = 7000
+    source.with_suffix(".json").write_text(json.dumps(first))
+    spent = replace(cfg, iterations=4)
     assert train_teacher(spent, tmp_path / "widened_run", tmp_path / "w.pt",
                          widen_from=source)["iterations"] == 2
     out = tmp_path / "stage2" / "llc_teacher.pt"
