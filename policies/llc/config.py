@@ -32,6 +32,9 @@ class RewardScales:
     # (reward/wheel_power_circulation): the part of the flat-ground COT that no other term
     # costs. Not yet trained with: off by default.
     wheel_power_circulation: float = 0.0
+    # Per wheel in the air on ground it can roll on, where the prior does not step
+    # (reward/unprompted_stepping); off by default, first trained in the sixteenth sitting.
+    unprompted_stepping: float = 0.0
     joint_motion: float = 5e-5
     action_smoothness: float = 0.1
     joint_constraint: float = 1.0

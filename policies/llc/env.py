@@ -17,7 +17,7 @@ from tensordict import TensorDict
 from policies.llc import layout, observe, rewards
 from policies.llc.config import LLCEnvConfig
 from policies.llc.curriculum import TerrainCurriculum
-from policies.llc.terrain import BORDER, LEVELS, TILE, TYPES, Terrain
+from policies.llc.terrain import BORDER, LEVELS, ROLLABLE_TYPES, TILE, TYPES, Terrain
 from sim.actuators import NUM_LEG, ActuatorModel
 from sim.robot import constants as rc
 from sim.robot import robot_xml_path
@@ -100,6 +100,7 @@ class LLCEnv(VecEnv):
         self.latency = np.zeros(n, dtype=int)
         self.height_offset = np.zeros(n)
         self.tile = (np.zeros(n, int), np.zeros(n, int))
+        self.rollable_types = np.isin(TYPES, ROLLABLE_TYPES).astype(float)
         self.success_sum = np.zeros(n)
         self.v_filtered = np.zeros((n, 2))
         self.push_timer = np.zeros(n)
@@ -206,6 +207,9 @@ class LLCEnv(VecEnv):
             "joint_constraint": rewards.joint_constraint(q_legs[:, self.knee_columns],
                                                          self.knee_threshold),
             "body_contact": rewards.body_contact(s["other_contact"]),
+            "unprompted_stepping": rewards.unprompted_stepping(
+                s["wheel_contact"], layout.stepping_fraction(self.commands),
+                self.rollable_types[self.tile[0]]),
             "survival": rewards.survival(self.num_envs),
         }
         weighted = {k: getattr(scales, k) * v for k, v in terms.items()}

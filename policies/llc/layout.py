@@ -126,6 +126,17 @@ def turn_gait_fraction(commands: np.ndarray) -> np.ndarray:
                    / (TURN_GAIT_FULL - TURN_GAIT_START), 0.0, 1.0)
 
 
+def sideways_gait_fraction(commands: np.ndarray) -> np.ndarray:
+    """(n, 3) commands -> (n, 1) share of the sideways trot's lift (see GAIT_FULL_SPEED)."""
+    return np.clip(np.abs(commands[:, 1:2]) / GAIT_FULL_SPEED, 0.0, 1.0)
+
+
+def stepping_fraction(commands: np.ndarray) -> np.ndarray:
+    """(n, 3) commands -> (n,) how much the prior steps for them: 1 where it trots at full
+    lift (sideways or turning), 0 where it only drives."""
+    return np.maximum(sideways_gait_fraction(commands), turn_gait_fraction(commands))[:, 0]
+
+
 def wheel_feedforward(commands: np.ndarray) -> np.ndarray:
     """(n, 3) commands -> (n, 4) wheel speeds (rad/s) that roll the base at v_x and turn it
     at omega_z: a prior, so that the policy learns residuals on top of driving rather than
@@ -157,7 +168,7 @@ def trot_gait(commands: np.ndarray, phase: np.ndarray, lateral_lift: float) -> n
     hip_speed = v_y + stepping_turn * commands[:, 2:3] * WHEEL_X
     sweep = np.clip(GAIT_HAA_GAIN * hip_speed * GAIT_PERIOD_S / (4 * LEG_LENGTH),
                     -GAIT_MAX_HAA, GAIT_MAX_HAA)
-    sideways = np.clip(np.abs(v_y) / GAIT_FULL_SPEED, 0.0, 1.0)
+    sideways = sideways_gait_fraction(commands)
     sideways_lift = lateral_lift + (GAIT_LIFT - lateral_lift) * stepping_turn
     lift = np.maximum(sideways_lift * sideways, GAIT_LIFT * stepping_turn)
     leg_phase = (np.asarray(phase, float)[:, None] - _PAIR_OFFSET) % 1.0  # (n, 4)

@@ -91,6 +91,16 @@ def body_contact(non_wheel_contacts: np.ndarray) -> np.ndarray:
     return -np.sum(non_wheel_contacts, axis=1).astype(float)
 
 
+def unprompted_stepping(wheel_contact: np.ndarray, prior_stepping: np.ndarray,
+                        rollable: np.ndarray) -> np.ndarray:
+    # Penalize wheels in the air where the ground lets them roll and the gait prior does not
+    # step (layout.stepping_fraction): the paper's robot drives on flat ground and steps only
+    # where the terrain asks for it. Fine-tuned on the sideways trot, the fifteenth sitting's
+    # teacher kept lifting its wheels for straight commands (contact 0.84 on flat ground).
+    airborne = np.sum(~wheel_contact, axis=1)
+    return -airborne * (1.0 - prior_stepping) * rollable
+
+
 def survival(n: int) -> np.ndarray:
     # Densely reward not terminating.
     return np.ones(n)

@@ -23,6 +23,8 @@ TILE = 8.0  # m
 BORDER = 8.0  # flat margin around the grid, m
 RESOLUTION = 0.1  # m per heightfield sample
 HFIELD_TYPES = ("bumpy", "slope_up", "slope_down")
+# smooth ground that the wheels can roll on at every level (bumps can throw them up)
+ROLLABLE_TYPES = ("flat", "slope_up", "slope_down")
 STEP_HALF = 1.5  # m, half size of the pit / platform of the step tiles
 TREAD = 0.3  # m
 STAIRS = 8  # steps per flight

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from policies.llc import rewards
+from policies.llc import layout, rewards
 
 
 def test_lin_vel_tracking_moving_and_standing():
@@ -78,3 +78,17 @@ def test_knee_constraint_only_past_the_threshold():
 def test_body_contact_and_survival():
     assert rewards.body_contact(np.array([[True, False, True]]))[0] == -2.0
     assert rewards.survival(3).tolist() == [1.0, 1.0, 1.0]
+
+
+def test_unprompted_stepping_counts_lifted_wheels_where_the_prior_only_drives():
+    # straight at 1.5 m/s, v_y 0.1 (half the sideways lift: GAIT_FULL_SPEED 0.2 m/s),
+    # omega_z 0.35 (half the stepped turn: 0.2-0.5 rad/s), sideways at 0.6 m/s
+    commands = np.array([[1.5, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.35], [0.0, 0.6, 0.0]])
+    share = layout.stepping_fraction(commands)
+    assert share == pytest.approx([0.0, 0.5, 0.5, 1.0])
+    contact = np.array([[True, False, False, True], [False, False, False, False],
+                        [True, True, True, False], [False, True, False, True]])
+    out = rewards.unprompted_stepping(contact, share, np.ones(4))
+    assert out == pytest.approx([-2.0, -2.0, -0.5, 0.0])
+    # on ground that asks for steps (rollable 0) lifting a wheel costs nothing
+    assert rewards.unprompted_stepping(contact, share, np.zeros(4)) == pytest.approx(np.zeros(4))
