@@ -336,3 +336,19 @@ def test_a_staggered_start_scores_episodes_by_their_own_steps(env):
     assert done.all() and extras["time_outs"].all()
     assert extras["log"]["/episode/success"] == pytest.approx(1.0)
     assert (env.scored_steps == 0).all() and (env.episode_length_buf == 0).all()
+
+
+def test_unprompted_stepping_costs_wheels_lifted_on_rollable_ground_only():
+    env = LLCEnv(LLCEnvConfig(num_envs=3, num_threads=1,
+                              rewards=RewardScales(unprompted_stepping=1.0)))
+    # driving straight on flat ground, stepping sideways on flat ground, driving on a step tile
+    types = np.array([TYPES.index("flat"), TYPES.index("flat"), TYPES.index("step_up")])
+    commands = np.array([[1.0, 0.0, 0.0], [0.0, 0.6, 0.0], [1.0, 0.0, 0.0]])
+    env.evaluate(types, np.zeros(3, int), commands, seed=0)
+    for _ in range(10):
+        _, _, _, extras = env.step(torch.zeros(3, layout.NUM_ACTIONS))
+    assert extras["log"]["/reward/unprompted_stepping"] == 0.0  # all wheels down
+    # all three robots half a metre up: only the first one's four wheels count
+    env.qpos[:, env.index.base_qpos_adr + 2] += 0.5
+    _, _, _, extras = env.step(torch.zeros(3, layout.NUM_ACTIONS))
+    assert extras["log"]["/reward/unprompted_stepping"] == pytest.approx(-4.0 / 3)
