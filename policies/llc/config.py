@@ -33,7 +33,8 @@ class RewardScales:
     # costs. Not yet trained with: off by default.
     wheel_power_circulation: float = 0.0
     # Per wheel in the air on ground it can roll on, where the prior does not step
-    # (reward/unprompted_stepping); off by default, first trained in the sixteenth sitting.
+    # (reward/unprompted_stepping). Off by default, like the power terms: the committed pair
+    # was trained without it; the sixteenth sitting's teacher stage used 0.3, then 1.0.
     unprompted_stepping: float = 0.0
     joint_motion: float = 5e-5
     action_smoothness: float = 0.1
