@@ -96,7 +96,8 @@ def unprompted_stepping(wheel_contact: np.ndarray, prior_stepping: np.ndarray,
     # Penalize wheels in the air where the ground lets them roll and the gait prior does not
     # step (layout.stepping_fraction): the paper's robot drives on flat ground and steps only
     # where the terrain asks for it. Fine-tuned on the sideways trot, the fifteenth sitting's
-    # teacher kept lifting its wheels for straight commands (contact 0.84 on flat ground).
+    # teacher leaned on its hind wheels for straight commands and a front wheel hopped off
+    # the ground by about a centimetre (contact 0.84 on flat ground).
     airborne = np.sum(~wheel_contact, axis=1)
     return -airborne * (1.0 - prior_stepping) * rollable
 
