@@ -34,8 +34,13 @@ class RewardScales:
     wheel_power_circulation: float = 0.0
     # Per wheel in the air on ground it can roll on, where the prior does not step
     # (reward/unprompted_stepping). Off by default, like the power terms: the committed pair
-    # was trained without it; the sixteenth sitting's teacher stage used 0.3, then 1.0.
+    # was trained without it; the sixteenth sitting's teacher stage used 0.3, then 1.0 (on
+    # flat ground and slopes), the seventeenth's 1.0 (on flat ground only).
     unprompted_stepping: float = 0.0
+    # Per (rad/s)^2 of front-hind wheel target split on a side (reward/wheel_split). Off by
+    # default, like the others: the committed pair was trained without it; the seventeenth
+    # sitting's teacher stage used 0.2.
+    wheel_split: float = 0.0
     joint_motion: float = 5e-5
     action_smoothness: float = 0.1
     joint_constraint: float = 1.0

@@ -210,6 +210,8 @@ class LLCEnv(VecEnv):
             "unprompted_stepping": rewards.unprompted_stepping(
                 s["wheel_contact"], layout.stepping_fraction(self.commands),
                 self.rollable_types[self.tile[0]]),
+            "wheel_split": rewards.wheel_split(self.wheel_targets, s["wheel_contact"],
+                                               self.rollable_types[self.tile[0]]),
             "survival": rewards.survival(self.num_envs),
         }
         weighted = {k: getattr(scales, k) * v for k, v in terms.items()}

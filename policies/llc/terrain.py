@@ -23,8 +23,10 @@ TILE = 8.0  # m
 BORDER = 8.0  # flat margin around the grid, m
 RESOLUTION = 0.1  # m per heightfield sample
 HFIELD_TYPES = ("bumpy", "slope_up", "slope_down")
-# smooth ground that the wheels can roll on at every level (bumps can throw them up)
-ROLLABLE_TYPES = ("flat", "slope_up", "slope_down")
+# ground where a lifted wheel is never needed (reward/unprompted_stepping, wheel_split):
+# bumps throw the wheels up, and on steep descents a leg lifted to brace may be the safe
+# gait (with the slopes counted, the sixteenth sitting's pair lost the 20 deg descent)
+ROLLABLE_TYPES = ("flat",)
 STEP_HALF = 1.5  # m, half size of the pit / platform of the step tiles
 TREAD = 0.3  # m
 STAIRS = 8  # steps per flight

@@ -338,17 +338,32 @@ def test_a_staggered_start_scores_episodes_by_their_own_steps(env):
     assert (env.scored_steps == 0).all() and (env.episode_length_buf == 0).all()
 
 
-def test_unprompted_stepping_costs_wheels_lifted_on_rollable_ground_only():
-    env = LLCEnv(LLCEnvConfig(num_envs=3, num_threads=1,
+def test_unprompted_stepping_costs_wheels_lifted_on_flat_ground_only():
+    env = LLCEnv(LLCEnvConfig(num_envs=4, num_threads=1,
                               rewards=RewardScales(unprompted_stepping=1.0)))
-    # driving straight on flat ground, stepping sideways on flat ground, driving on a step tile
-    types = np.array([TYPES.index("flat"), TYPES.index("flat"), TYPES.index("step_up")])
-    commands = np.array([[1.0, 0.0, 0.0], [0.0, 0.6, 0.0], [1.0, 0.0, 0.0]])
-    env.evaluate(types, np.zeros(3, int), commands, seed=0)
+    # driving straight on flat ground, stepping sideways on flat ground, driving on a step
+    # tile and down a slope
+    types = np.array([TYPES.index(t) for t in ("flat", "flat", "step_up", "slope_down")])
+    commands = np.array([[1.0, 0.0, 0.0], [0.0, 0.6, 0.0], [1.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
+    env.evaluate(types, np.zeros(4, int), commands, seed=0)
     for _ in range(10):
-        _, _, _, extras = env.step(torch.zeros(3, layout.NUM_ACTIONS))
+        _, _, _, extras = env.step(torch.zeros(4, layout.NUM_ACTIONS))
     assert extras["log"]["/reward/unprompted_stepping"] == 0.0  # all wheels down
-    # all three robots half a metre up: only the first one's four wheels count
+    # all four robots half a metre up: only the first one's four wheels count
     env.qpos[:, env.index.base_qpos_adr + 2] += 0.5
-    _, _, _, extras = env.step(torch.zeros(3, layout.NUM_ACTIONS))
-    assert extras["log"]["/reward/unprompted_stepping"] == pytest.approx(-4.0 / 3)
+    _, _, _, extras = env.step(torch.zeros(4, layout.NUM_ACTIONS))
+    assert extras["log"]["/reward/unprompted_stepping"] == pytest.approx(-4.0 / 4)
+
+
+def test_wheel_split_costs_hind_wheels_aimed_above_front_ones_on_flat_ground():
+    env = LLCEnv(LLCEnvConfig(num_envs=2, num_threads=1,
+                              rewards=RewardScales(wheel_split=1.0)))
+    types = np.array([TYPES.index("flat"), TYPES.index("slope_down")])
+    env.evaluate(types, np.zeros(2, int), np.array([[1.0, 0.0, 0.0]] * 2), seed=0)
+    actions = torch.zeros(2, layout.NUM_ACTIONS)
+    actions[:, 14:] = 1.0 / layout.WHEEL_ACTION_SCALE  # hind wheels 1 rad/s above the prior
+    for _ in range(10):
+        _, _, _, extras = env.step(actions)
+    assert env.wheel_targets[:, 2:] - env.wheel_targets[:, :2] == pytest.approx(np.ones((2, 2)))
+    # two sides at 1 (rad/s)^2 on flat ground, nothing on the slope: mean -1
+    assert extras["log"]["/reward/wheel_split"] == pytest.approx(-1.0)

@@ -92,3 +92,15 @@ def test_unprompted_stepping_counts_lifted_wheels_where_the_prior_only_drives():
     assert out == pytest.approx([-2.0, -2.0, -0.5, 0.0])
     # on ground that asks for steps (rollable 0) lifting a wheel costs nothing
     assert rewards.unprompted_stepping(contact, share, np.zeros(4)) == pytest.approx(np.zeros(4))
+
+
+def test_wheel_split_costs_front_hind_differences_of_rolling_pairs():
+    # wheel targets LF, RF, LH, RH (rad/s): hind 0.8 above front on both sides; a skid-steer
+    # turn (left slower than right, no split); the left hind wheel lifted
+    targets = np.array([[10.5, 10.5, 11.3, 11.3], [8.0, 12.0, 8.0, 12.0],
+                        [10.0, 10.0, 13.0, 11.0]])
+    contact = np.array([[True] * 4, [True] * 4, [True, True, False, True]])
+    out = rewards.wheel_split(targets, contact, np.ones(3))
+    # 2 x 0.8^2 = 1.28; 0; only the right pair rolls: 1^2
+    assert out == pytest.approx([-1.28, 0.0, -1.0])
+    assert rewards.wheel_split(targets, contact, np.zeros(3)) == pytest.approx(np.zeros(3))

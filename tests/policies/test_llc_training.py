@@ -178,14 +178,22 @@ def test_reward_scales_are_set_by_name_and_unknown_names_refused():
 
 
 def test_a_checkpoint_carries_its_gait_prior(tmp_path):
-    # the committed pair predates the lateral lift as a parameter: it trotted with GAIT_LIFT
+    # the committed pair trots sideways with the 0.5 rad lift it was trained on, and a
+    # student distilled from its teacher acts through the same prior
     committed = load_checkpoint(CHECKPOINT_DIR / "llc_teacher.pt", layout.expected_signature)
-    assert layout.lateral_lift_of(committed["layout"]) is None
-    assert LLCPolicy.load("llc-teacher").lateral_lift == layout.GAIT_LIFT == 0.25
-    assert LLCPolicy.load("llc").lateral_lift == 0.25
+    assert layout.lateral_lift_of(committed["layout"]) == 0.5
+    assert LLCPolicy.load("llc-teacher").lateral_lift == 0.5
+    assert LLCPolicy.load("llc").lateral_lift == 0.5
     student = with_gait_prior_of(StudentTrainConfig(), committed["layout"])
-    assert student.env.gait_lateral_lift == 0.25
-    assert TeacherTrainConfig().env.gait_lateral_lift == layout.GAIT_LIFT  # reproducible
+    assert student.env.gait_lateral_lift == 0.5
+    assert TeacherTrainConfig().env.gait_lateral_lift == layout.GAIT_LIFT == 0.25
+
+    # one from before the lift was a parameter (none recorded) trotted with GAIT_LIFT
+    older = tmp_path / "older" / "llc_teacher.pt"
+    older.parent.mkdir()
+    save_checkpoint(older, committed["state_dict"], committed["architecture"],
+                    layout.layout_signature(None), {"kind": "llc_teacher"})
+    assert LLCPolicy(older).lateral_lift == 0.25
 
     # one trained with another lateral lift runs with its own ...
     lifted = tmp_path / "llc_teacher.pt"
