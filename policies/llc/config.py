@@ -33,13 +33,13 @@ class RewardScales:
     # costs. Not yet trained with: off by default.
     wheel_power_circulation: float = 0.0
     # Per wheel in the air on ground it can roll on, where the prior does not step
-    # (reward/unprompted_stepping). Off by default, like the power terms: the committed pair
-    # was trained without it; the sixteenth sitting's teacher stage used 0.3, then 1.0 (on
-    # flat ground and slopes), the seventeenth's 1.0 (on flat ground only).
+    # (reward/unprompted_stepping). Off by default, like the power terms: the sixteenth
+    # sitting's teacher stage used 0.3, then 1.0 (on flat ground and slopes), the
+    # seventeenth's, which made the committed teacher, 1.0 (on flat ground only).
     unprompted_stepping: float = 0.0
     # Per (rad/s)^2 of front-hind wheel target split on a side (reward/wheel_split). Off by
-    # default, like the others: the committed pair was trained without it; the seventeenth
-    # sitting's teacher stage used 0.2.
+    # default, like the others; the committed teacher's last stage (seventeenth sitting)
+    # used 0.2.
     wheel_split: float = 0.0
     joint_motion: float = 5e-5
     action_smoothness: float = 0.1

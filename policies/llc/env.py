@@ -191,6 +191,7 @@ class LLCEnv(VecEnv):
         idx, scales = self.index, self.cfg.rewards
         qd_legs = self.qvel[:, idx.dof_adr[:NUM_LEG]]
         q_legs = self.qpos[:, idx.qpos_adr[:NUM_LEG]]
+        rollable = self.rollable_types[self.tile[0]]
         terms = {
             "lin_vel_tracking": rewards.lin_vel_tracking(s["v"][:, :2], self.commands[:, :2]),
             "ang_vel_tracking": rewards.ang_vel_tracking(s["omega"][:, 2], self.commands[:, 2]),
@@ -208,10 +209,8 @@ class LLCEnv(VecEnv):
                                                          self.knee_threshold),
             "body_contact": rewards.body_contact(s["other_contact"]),
             "unprompted_stepping": rewards.unprompted_stepping(
-                s["wheel_contact"], layout.stepping_fraction(self.commands),
-                self.rollable_types[self.tile[0]]),
-            "wheel_split": rewards.wheel_split(self.wheel_targets, s["wheel_contact"],
-                                               self.rollable_types[self.tile[0]]),
+                s["wheel_contact"], layout.stepping_fraction(self.commands), rollable),
+            "wheel_split": rewards.wheel_split(self.wheel_targets, s["wheel_contact"], rollable),
             "survival": rewards.survival(self.num_envs),
         }
         weighted = {k: getattr(scales, k) * v for k, v in terms.items()}

@@ -72,10 +72,10 @@ def wheel_split(wheel_targets: np.ndarray, wheel_contact: np.ndarray,
     # Penalize the squared difference of the front and hind wheel velocity targets on each
     # side ((rad/s)^2, LF-LH and RF-RH) where both wheels roll on rollable ground: in rigid
     # skid-steer the two wheels of a side roll at one speed, so any split is the wheel PD
-    # loops pushing against each other. The committed pair aims its hind wheels 0.8 rad/s
-    # above its front ones at 1.5 m/s (the sixteenth sitting's 2.2), which costs 42 W (87 W)
-    # of circulating power; reward/wheel_power_circulation, a cost on those watts, did not
-    # move it in the thirteenth sitting.
+    # loops pushing against each other. The twelfth sitting's student aimed its hind wheels
+    # 0.8 rad/s above its front ones at 1.5 m/s (the sixteenth sitting's teacher 2.2), which
+    # cost 42 W (97 W) of circulating power; reward/wheel_power_circulation, a cost on those
+    # watts, did not move it in the thirteenth sitting.
     front, hind = wheel_targets[:, :2], wheel_targets[:, 2:]
     rolling = wheel_contact[:, :2] & wheel_contact[:, 2:]
     return -np.sum((front - hind) ** 2 * rolling, axis=1) * rollable
