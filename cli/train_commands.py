@@ -20,6 +20,9 @@ Fresh = Annotated[bool, typer.Option("--fresh", help="Do not resume from the run
 LearningEpochs = Annotated[int | None, typer.Option(
     "--learning-epochs", help="Passes over each rollout (default: teacher 5 PPO epochs; "
     "student 1, one gradient step per iteration).")]
+LateralShare = Annotated[float | None, typer.Option(
+    "--lateral-share", help="Share of sampled commands with a sideways component (default "
+    "0.3).")]
 
 
 def parse_scales(pairs: list[str]) -> dict[str, float]:
@@ -47,6 +50,16 @@ def parse_widths(text: str) -> tuple[int, ...]:
     return widths
 
 
+def with_lateral_share(cfg, share: float | None):
+    """A copy of a train config whose commands have a sideways component this often."""
+    if share is None:
+        return cfg
+    if not 0.0 <= share <= 1.0:
+        raise ValueError(f"--lateral-share {share}: expected a share from 0 to 1")
+    from policies.llc.train import with_overrides
+    return with_overrides(cfg, lateral_probability=share)
+
+
 # rad of HFE at mid-swing; the knee bends twice that, and 0.8 already folds it by 1.6 rad
 MAX_LATERAL_LIFT = 0.8
 
@@ -71,6 +84,7 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 lateral_lift: Annotated[float | None, typer.Option(
                     "--lateral-lift", help="Lift of the sideways trot's swing legs, rad of HFE "
                     "(default 0.25); a resumed or widened run keeps its checkpoint's.")] = None,
+                lateral_share: LateralShare = None,
                 as_json: JsonOption = False) -> None:
     """Privileged teacher MLP with PPO on the parameterized terrains."""
     from policies.checkpoints import CheckpointError
@@ -92,6 +106,7 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 raise ValueError(f"--lateral-lift {lateral_lift}: expected 0 to "
                                  f"{MAX_LATERAL_LIFT} rad of HFE")
             cfg = with_overrides(cfg, gait_lateral_lift=lateral_lift)
+        cfg = with_lateral_share(cfg, lateral_share)
     except ValueError as err:
         fail(str(err))
     if iterations is not None:
@@ -118,12 +133,17 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "--learning-rate", help="Adam's rate, also for a resumed run (default "
                     "1e-3).")] = None,
                 learning_epochs: LearningEpochs = None,
+                lateral_share: LateralShare = None,
                 as_json: JsonOption = False) -> None:
     """GRU student distilled from the teacher with DAgger on noisy observations."""
     from policies.checkpoints import CheckpointError
     from policies.llc.train import StudentTrainConfig, train_student, with_overrides
 
     cfg = with_overrides(StudentTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
+    try:
+        cfg = with_lateral_share(cfg, lateral_share)
+    except ValueError as err:
+        fail(str(err))
     changes = {}
     if iterations is not None:
         changes["iterations"] = iterations

@@ -24,6 +24,7 @@ def test_reward_scales_and_widths_parse():
     (["--reward", "wheel_fight=1"], "unknown reward term(s) wheel_fight; the terms are"),
     (["--hidden-dims", "256,x"], "--hidden-dims '256,x': expected layer widths"),
     (["--lateral-lift", "1.2"], "--lateral-lift 1.2: expected 0 to 0.8 rad of HFE"),
+    (["--lateral-share", "1.5"], "--lateral-share 1.5: expected a share from 0 to 1"),
 ])
 def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     result = CliRunner().invoke(app, ["train", "llc-teacher", "--run-dir", str(tmp_path / "run"),
@@ -31,3 +32,15 @@ def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     assert result.exit_code != 0 and result.stdout == ""
     assert result.stderr.strip().startswith("error:") and reason in result.stderr
     assert not (tmp_path / "run").exists() and not (tmp_path / "t.pt").exists()
+
+
+def test_lateral_share_reaches_the_command_sampler_of_teacher_and_student():
+    from cli.train_commands import with_lateral_share
+    from policies.llc.train import StudentTrainConfig, TeacherTrainConfig
+
+    for cfg in (TeacherTrainConfig(), StudentTrainConfig()):
+        assert cfg.env.lateral_probability == 0.3
+        assert with_lateral_share(cfg, 0.5).env.lateral_probability == 0.5
+        assert with_lateral_share(cfg, None) is cfg
+    with pytest.raises(ValueError, match="--lateral-share -0.1: expected a share from 0 to 1"):
+        with_lateral_share(TeacherTrainConfig(), -0.1)

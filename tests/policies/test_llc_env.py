@@ -1,6 +1,6 @@
 """The LLC training environment: contract, shapes, scaling, terrain, curriculum."""
 
-from dataclasses import asdict
+from dataclasses import asdict, replace
 
 import mujoco
 import numpy as np
@@ -222,6 +222,11 @@ def test_sampled_turn_rates_are_capped_by_the_centripetal_acceleration():
     fast = np.abs(cmd[:, 0]) > 2.4  # 2.5 m^2/s^2 / 2.5 m/s = 1 rad/s at the top speed
     assert 0.95 < np.abs(cmd[fast, 2]).max() <= 2.5 / 2.4
     assert 0.09 < np.mean(~cmd.any(1)) < 0.11  # 10 % standing still
+    # 30 % draw a sideways component, and a standing command (10 %) zeroes it again: 27 %
+    assert 0.26 < np.mean(cmd[:, 1] != 0.0) < 0.28
+    half = sample_commands(np.random.default_rng(0), 20000, 1.0,
+                           replace(cfg, lateral_probability=0.5))
+    assert 0.44 < np.mean(half[:, 1] != 0.0) < 0.46  # 0.5 x 0.9
 
 
 def test_contacts_take_the_terrain_friction_not_the_wheels():
