@@ -34,7 +34,7 @@ def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     assert not (tmp_path / "run").exists() and not (tmp_path / "t.pt").exists()
 
 
-def test_lateral_share_reaches_the_command_sampler_of_teacher_and_student():
+def test_lateral_share_reaches_the_config_of_teacher_and_student():
     from cli.train_commands import with_lateral_share
     from policies.llc.train import StudentTrainConfig, TeacherTrainConfig
 
