@@ -22,7 +22,7 @@ LearningEpochs = Annotated[int | None, typer.Option(
     "student 1, one gradient step per iteration).")]
 LateralShare = Annotated[float | None, typer.Option(
     "--lateral-share", help="Share of sampled commands with a sideways component (default "
-    "0.3).")]
+    "0.3; a run that goes on from a checkpoint keeps its share).")]
 
 
 def parse_scales(pairs: list[str]) -> dict[str, float]:
@@ -48,6 +48,12 @@ def parse_widths(text: str) -> tuple[int, ...]:
     if not widths or min(widths) < 1:
         raise ValueError(f"--hidden-dims {text!r}: expected layer widths, e.g. 256,128,64")
     return widths
+
+
+def given_settings(scales: dict[str, float], share: float | None) -> frozenset[str]:
+    """The environment settings this command line chose: a run that goes on from a
+    checkpoint takes the others (reward scales, sideways share) from it."""
+    return frozenset(scales) | ({"lateral_probability"} if share is not None else set())
 
 
 def with_lateral_share(cfg, share: float | None):
@@ -80,7 +86,8 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 learning_epochs: LearningEpochs = None,
                 reward: Annotated[list[str] | None, typer.Option(
                     "--reward", help="NAME=SCALE: the scale of a reward term (repeatable), "
-                    "e.g. wheel_power_circulation=3e-3.")] = None,
+                    "e.g. wheel_power_circulation=3e-3; a run that goes on from a checkpoint "
+                    "keeps its scales for the terms not named.")] = None,
                 lateral_lift: Annotated[float | None, typer.Option(
                     "--lateral-lift", help="Lift of the sideways trot's swing legs, rad of HFE "
                     "(default 0.25); a resumed or widened run keeps its checkpoint's.")] = None,
@@ -98,7 +105,8 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
     cfg = with_overrides(TeacherTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
     changes = {}
     try:
-        cfg = with_reward_scales(cfg, parse_scales(reward or []))
+        scales = parse_scales(reward or [])
+        cfg = with_reward_scales(cfg, scales)
         if hidden_dims is not None:
             changes["hidden_dims"] = parse_widths(hidden_dims)
         if lateral_lift is not None:
@@ -116,7 +124,8 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
     cfg = replace(cfg, **changes)
     try:
         summary = train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh,
-                                widen_from=widen_from, new_stage_from=new_stage_from)
+                                widen_from=widen_from, new_stage_from=new_stage_from,
+                                given=given_settings(scales, lateral_share))
     except (CheckpointError, ValueError) as err:
         fail(str(err))
     emit(summary, as_json)
@@ -157,7 +166,8 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         cfg = replace(cfg, **changes)
     try:
         summary = train_student(cfg, run_dir or RUNS / "llc_student", out, resume=not fresh,
-                                new_stage_from=new_stage_from)
+                                new_stage_from=new_stage_from,
+                                given=given_settings({}, lateral_share))
     except CheckpointError as err:
         fail(str(err))
     emit(summary, as_json)

@@ -347,12 +347,14 @@ def earlier_stages(source: Path) -> list[dict]:
 
 def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = None,
                   resume: bool = True, widen_from: Path | None = None,
-                  new_stage_from: Path | None = None) -> dict:
+                  new_stage_from: Path | None = None,
+                  given: frozenset[str] | None = None) -> dict:
     """PPO on the teacher. A run with nothing of its own to resume from may start from a
     teacher checkpoint's training state: `widen_from` (one of a layout with fewer
     observation terms) goes on with its stage and gait prior; `new_stage_from` starts a new
     stage, with its own wall-clock budget and cfg's gait prior, on from the source's
-    iterations, curricula and optimizer."""
+    iterations, curricula and optimizer. A run that goes on from a checkpoint keeps its
+    reward scales and sideways share, except those in `given` (with_settings_kept_from)."""
     torch.set_num_threads(1)  # both cores step MuJoCo; torch on one thread avoids a 25x slowdown
     if widen_from is not None and new_stage_from is not None:
         raise ValueError("a run goes on from one teacher: widen_from or new_stage_from")
@@ -370,13 +372,14 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
         seed = (widened_seed(Path(source_checkpoint), run_dir), Path(source_checkpoint))
     # a run that goes on trains with the gait prior it was trained with so far
     goes_on = resume and (own or training_state_path(out).is_file())
+    origin = seed[1] if seed else (out if goes_on else None)  # the checkpoint it goes on from
     if seed is not None and new_stage_from is not None:
         stages = earlier_stages(seed[1])
-    else:
-        source = seed[1] if seed else (out if goes_on else None)
-        if source is not None and source.is_file():
-            cfg = with_gait_prior_of(cfg, _metadata(source).get("layout", {}))
-            stages = _metadata(source).get("earlier_stages", [])
+    elif origin is not None and origin.is_file():
+        cfg = with_gait_prior_of(cfg, _metadata(origin).get("layout", {}))
+        stages = _metadata(origin).get("earlier_stages", [])
+    if origin is not None and origin.is_file():
+        cfg = with_settings_kept_from(cfg, _metadata(origin).get("config", {}), given)
     env = LLCEnv(cfg.env)
     runner = OnPolicyRunner(env, teacher_runner_cfg(cfg), log_dir=str(run_dir))
     log_mirror_error_cheaply(runner.alg.symmetry)
@@ -396,10 +399,12 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
 
 
 def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = None,
-                  resume: bool = True, new_stage_from: Path | None = None) -> dict:
+                  resume: bool = True, new_stage_from: Path | None = None,
+                  given: frozenset[str] | None = None) -> dict:
     """DAgger on the student from cfg's teacher. `new_stage_from` (a student checkpoint with
     its training state) starts a new stage from it, with its own wall-clock budget, for a
-    run that has nothing of its own to resume from."""
+    run that has nothing of its own to resume from. A run that goes on from a checkpoint
+    keeps its sideways share unless `given` names it, as in train_teacher."""
     torch.set_num_threads(1)
     teacher_path = Path(cfg.teacher_checkpoint)
     teacher = load_checkpoint(teacher_path, layout.expected_signature)
@@ -420,6 +425,10 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         seed, stages = (state, Path(new_stage_from)), earlier_stages(Path(new_stage_from))
     elif resume and (own or training_state_path(out).is_file()):
         stages = _metadata(out).get("earlier_stages", [])
+    origin = seed[1] if seed else (out if resume and (own or training_state_path(out).is_file())
+                                   else None)
+    if origin is not None and origin.is_file():
+        cfg = with_settings_kept_from(cfg, _metadata(origin).get("config", {}), given)
     env = LLCEnv(cfg.env)
     runner = DistillationRunner(env, student_runner_cfg(cfg, teacher["architecture"]),
                                 log_dir=str(run_dir))
@@ -472,6 +481,28 @@ def with_gait_prior_of(cfg, checkpoint_layout: dict):
     """A copy of a train config whose environment acts through the gait prior of a checkpoint
     (its layout record): a run that goes on, or a student, keeps the prior it learned on."""
     return with_overrides(cfg, gait_lateral_lift=layout.policy_lateral_lift(checkpoint_layout))
+
+
+def with_settings_kept_from(cfg, checkpoint_config: dict, given: frozenset[str] | None):
+    """A copy of a train config that keeps the reward scales and the sideways-command share
+    of a checkpoint's config (its metadata's `config`), except those named in `given`
+    (reward term names, "lateral_probability"): the settings this sitting's caller chose.
+    `given=None` means the caller chose them all. Until the nineteenth sitting a sitting
+    that did not repeat `--reward` and `--lateral-share` trained on the defaults."""
+    if given is None:
+        return cfg
+    env = checkpoint_config.get("env", {})
+    known = {f.name for f in fields(RewardScales)}
+    rewards = {k: v for k, v in env.get("rewards", {}).items() if k in known and k not in given}
+    share = ({"lateral_probability": env["lateral_probability"]}
+             if "lateral_probability" in env and "lateral_probability" not in given else {})
+    kept = with_overrides(cfg, rewards=replace(cfg.env.rewards, **rewards), **share)
+    differ = [f"{k}={v:g}" for k, v in {**rewards, **share}.items()
+              if v != getattr(cfg.env.rewards if k in rewards else cfg.env, k)]
+    if differ:
+        log.info("kept from the checkpoint (not given on this command line): %s",
+                 ", ".join(differ))
+    return kept
 
 
 def with_reward_scales(cfg, scales: dict[str, float]):

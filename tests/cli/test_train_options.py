@@ -5,7 +5,7 @@ import pytest
 from typer.testing import CliRunner
 
 from cli.main import app
-from cli.train_commands import parse_scales, parse_widths
+from cli.train_commands import given_settings, parse_scales, parse_widths
 
 
 def test_reward_scales_and_widths_parse():
@@ -44,3 +44,10 @@ def test_lateral_share_reaches_the_config_of_teacher_and_student():
         assert with_lateral_share(cfg, None) is cfg
     with pytest.raises(ValueError, match="--lateral-share -0.1: expected a share from 0 to 1"):
         with_lateral_share(TeacherTrainConfig(), -0.1)
+
+
+def test_the_settings_a_command_line_gives_are_the_ones_a_resumed_run_does_not_keep():
+    assert given_settings({"torque": 2e-5, "wheel_split": 0.2}, None) == {"torque",
+                                                                         "wheel_split"}
+    assert given_settings({}, 0.5) == {"lateral_probability"}
+    assert given_settings({}, None) == frozenset()

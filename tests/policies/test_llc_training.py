@@ -26,6 +26,7 @@ from policies.llc.train import (
     with_gait_prior_of,
     with_overrides,
     with_reward_scales,
+    with_settings_kept_from,
 )
 
 
@@ -51,7 +52,9 @@ def test_checkpoint_round_trip_and_layout_refusal(tmp_path):
 @pytest.mark.slow
 def test_two_iteration_teacher_then_student_training(tmp_path):
     teacher_cfg = with_overrides(replace(TeacherTrainConfig(), iterations=2, save_interval=1,
-                                         num_steps_per_env=4), num_envs=8, num_threads=1)
+                                         num_steps_per_env=4), num_envs=8, num_threads=1,
+                                 lateral_probability=0.6)
+    teacher_cfg = with_reward_scales(teacher_cfg, {"unprompted_stepping": 2.0})
     teacher_out = tmp_path / "llc_teacher.pt"
     summary = train_teacher(teacher_cfg, tmp_path / "teacher_run", teacher_out)
     assert summary["iterations"] == 2
@@ -71,8 +74,14 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     assert saved == state["curriculum"] and 0.5 <= saved["command_scale"] <= 0.58
     saved["command_scale"] = 0.8
     (tmp_path / "teacher_run" / "curriculum.json").write_text(json.dumps(saved))
-    more = replace(teacher_cfg, iterations=3)
-    assert train_teacher(more, tmp_path / "teacher_run", teacher_out)["iterations"] == 3
+    # ... with the first sitting's reward scales and share where this one gives none
+    more = with_reward_scales(with_overrides(replace(teacher_cfg, iterations=3),
+                                             lateral_probability=0.3),
+                              {"unprompted_stepping": 0.0})
+    assert train_teacher(more, tmp_path / "teacher_run", teacher_out,
+                         given=frozenset())["iterations"] == 3
+    kept = json.loads(teacher_out.with_suffix(".json").read_text())["config"]["env"]
+    assert kept["lateral_probability"] == 0.6 and kept["rewards"]["unprompted_stepping"] == 2.0
     resumed = json.loads((tmp_path / "teacher_run" / "curriculum.json").read_text())
     assert resumed["command_scale"] == pytest.approx(0.8, abs=0.04)  # 4 env steps on
     more = replace(teacher_cfg, iterations=4)
@@ -175,6 +184,31 @@ def test_reward_scales_are_set_by_name_and_unknown_names_refused():
     with pytest.raises(ValueError, match="unknown reward term.*wheel_power; the terms are "
                        "action_smoothness, "):
         with_reward_scales(cfg, {"wheel_power": 1.0})
+
+
+def test_a_run_that_goes_on_keeps_the_reward_scales_and_share_not_given():
+    # the committed teacher's last stage trained with unprompted_stepping=1.0 and
+    # wheel_split=0.2 (both off by default) on the default share 0.3
+    trained = json.loads((CHECKPOINT_DIR / "llc_teacher.json").read_text())["config"]
+    trained["env"]["lateral_probability"] = 0.5
+    default = TeacherTrainConfig()
+    kept = with_settings_kept_from(default, trained, frozenset())
+    assert kept.env.rewards.unprompted_stepping == 1.0 and kept.env.rewards.wheel_split == 0.2
+    assert kept.env.lateral_probability == 0.5
+    assert kept.env.rewards.torque == 1e-5 and kept.iterations == default.iterations
+    # what this command line gave wins over the checkpoint
+    given = with_reward_scales(default, {"unprompted_stepping": 2.0})
+    given = with_settings_kept_from(given, trained, frozenset({"unprompted_stepping"}))
+    assert given.env.rewards.unprompted_stepping == 2.0 and given.env.rewards.wheel_split == 0.2
+    chosen = replace(default, env=replace(default.env, lateral_probability=0.4))
+    chosen = with_settings_kept_from(chosen, trained, frozenset({"lateral_probability"}))
+    assert chosen.env.lateral_probability == 0.4
+    # an API caller that passes no `given` chose everything; an old config without the
+    # share (or a term since removed) keeps what it has
+    assert with_settings_kept_from(default, trained, None) is default
+    del trained["env"]["lateral_probability"]
+    trained["env"]["rewards"]["removed_term"] = 3.0
+    assert with_settings_kept_from(default, trained, frozenset()).env.lateral_probability == 0.3
 
 
 def test_a_checkpoint_carries_its_gait_prior(tmp_path):
