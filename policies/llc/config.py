@@ -87,7 +87,7 @@ class LLCEnvConfig:
     # command, the success score stayed near 0.15 and no terrain level ever opened.
     # `--lateral-share` sets it for a run: the eighteenth sitting's candidate pair trained on
     # 0.5 (two bench-grid commands in three are sideways) and tracked better, 0.22 against
-    # 0.26 m/s (docs/llc.md).
+    # 0.26 m/s, and the nineteenth's 0.21-0.23 (docs/llc.md).
     lateral_probability: float = 0.3
     # Sampled turn rates are capped at this over |v_x| (m/s^2 of centripetal acceleration).
     # Uniform samples reach 3.75 m/s^2 (2.5 m/s at 1.5 rad/s); the robot tips over sideways
