@@ -423,10 +423,10 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         if not state.is_file():
             raise CheckpointError(f"{new_stage_from}: a new stage needs its {state.name}")
         seed, stages = (state, Path(new_stage_from)), earlier_stages(Path(new_stage_from))
-    elif resume and (own or training_state_path(out).is_file()):
+    goes_on = resume and (own or training_state_path(out).is_file())
+    if seed is None and goes_on:
         stages = _metadata(out).get("earlier_stages", [])
-    origin = seed[1] if seed else (out if resume and (own or training_state_path(out).is_file())
-                                   else None)
+    origin = seed[1] if seed else (out if goes_on else None)  # the checkpoint it goes on from
     if origin is not None and origin.is_file():
         cfg = with_settings_kept_from(cfg, _metadata(origin).get("config", {}), given)
     env = LLCEnv(cfg.env)
