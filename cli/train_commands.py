@@ -137,7 +137,8 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 teacher: Annotated[Path | None, typer.Option(help="Teacher checkpoint.")] = None,
                 new_stage_from: Annotated[Path | None, typer.Option(
                     "--new-stage-from", help="Start a new stage (its own wall-clock budget) "
-                    "from this student checkpoint and its training state.")] = None,
+                    "from this student checkpoint: its training state, or its weights with a "
+                    "fresh optimizer where none is beside it.")] = None,
                 learning_rate: Annotated[float | None, typer.Option(
                     "--learning-rate", help="Adam's rate, also for a resumed run (default "
                     "1e-3).")] = None,

@@ -401,10 +401,11 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
 def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = None,
                   resume: bool = True, new_stage_from: Path | None = None,
                   given: frozenset[str] | None = None) -> dict:
-    """DAgger on the student from cfg's teacher. `new_stage_from` (a student checkpoint with
-    its training state) starts a new stage from it, with its own wall-clock budget, for a
-    run that has nothing of its own to resume from. A run that goes on from a checkpoint
-    keeps its sideways share unless `given` names it, as in train_teacher."""
+    """DAgger on the student from cfg's teacher. `new_stage_from` (a student checkpoint)
+    starts a new stage from it, with its own wall-clock budget, for a run that has nothing
+    of its own to resume from: from its training state where one is beside it, else from
+    its weights alone, with a fresh optimizer. A run that goes on from a checkpoint keeps
+    its sideways share unless `given` names it, as in train_teacher."""
     torch.set_num_threads(1)
     teacher_path = Path(cfg.teacher_checkpoint)
     teacher = load_checkpoint(teacher_path, layout.expected_signature)
@@ -414,19 +415,22 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
     run_dir.mkdir(parents=True, exist_ok=True)
     out = out or CHECKPOINT_DIR / "llc_student.pt"
     own = _latest(run_dir) is not None and resume
-    seed, stages = None, []
-    if new_stage_from is not None and own:
-        log.info("the run folder has checkpoints of its own: resuming those, not %s",
+    seed, stages, weights = None, [], None
+    goes_on = resume and (own or training_state_path(out).is_file())
+    if new_stage_from is not None and goes_on:
+        log.info("the run has a training state of its own: resuming it, not %s",
                  new_stage_from)
     elif new_stage_from is not None:
-        state = training_state_path(Path(new_stage_from))
-        if not state.is_file():
-            raise CheckpointError(f"{new_stage_from}: a new stage needs its {state.name}")
-        seed, stages = (state, Path(new_stage_from)), earlier_stages(Path(new_stage_from))
-    goes_on = resume and (own or training_state_path(out).is_file())
-    if seed is None and goes_on:
+        state, stages = training_state_path(Path(new_stage_from)), earlier_stages(
+            Path(new_stage_from))
+        if state.is_file():
+            seed = (state, Path(new_stage_from))
+        else:
+            weights = student_weights(Path(new_stage_from))
+    if seed is None and weights is None and goes_on:
         stages = _metadata(out).get("earlier_stages", [])
-    origin = seed[1] if seed else (out if goes_on else None)  # the checkpoint it goes on from
+    # the checkpoint it goes on from
+    origin = Path(new_stage_from) if seed or weights else (out if goes_on else None)
     if origin is not None and origin.is_file():
         cfg = with_settings_kept_from(cfg, _metadata(origin).get("config", {}), given)
     env = LLCEnv(cfg.env)
@@ -440,6 +444,8 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         curriculum = _teacher_curriculum(Path(cfg.teacher_checkpoint))
         if curriculum is not None:
             env.load_curriculum_state(curriculum)
+    if weights is not None:
+        start_from_student_weights(runner, Path(new_stage_from), *weights)
     arch = student_architecture(cfg)
     teacher_iterations = _metadata(teacher_path).get("iterations")
 
@@ -465,6 +471,31 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
                   after_resume=distil_from_the_configured_teacher,
                   sitting={"teacher_iterations": teacher_iterations},
                   seed_starts_a_stage=seed is not None)
+
+
+def student_weights(source: Path) -> tuple[dict, int]:
+    """The weights and iteration count of a student checkpoint whose training state was not
+    kept (a run folder off the repository, on another machine)."""
+    checkpoint = load_checkpoint(source, layout.expected_signature)
+    kind = _metadata(source).get("kind")
+    if kind != "llc_student":
+        raise CheckpointError(f"{source}: a new student stage starts from a student checkpoint"
+                              f" (this one is {kind!r}) or from its "
+                              f"{training_state_path(source).name}")
+    return checkpoint["state_dict"], int(_metadata(source).get("iterations", 0))
+
+
+def start_from_student_weights(runner, source: Path, state_dict: dict, iterations: int) -> None:
+    """Put a student checkpoint's weights into a fresh distillation run, which counts on from
+    its iterations; Adam starts anew at the configured rate."""
+    try:
+        runner.alg.get_policy().load_state_dict(state_dict, strict=True)
+    except RuntimeError as err:
+        raise CheckpointError(f"{source}: its weights do not fit this student's architecture:"
+                              f" {err}") from err
+    runner.current_learning_iteration = iterations
+    log.info("a new stage from the weights of %s (iteration %d), with a fresh optimizer",
+             source, iterations)
 
 
 def _teacher_curriculum(teacher_checkpoint: Path) -> dict | None:

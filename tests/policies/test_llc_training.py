@@ -134,8 +134,31 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     assert [x["start_iteration"] for x in meta["sittings"]] == [3]
     assert [x["iterations"] for x in meta["earlier_stages"]] == [3]
     assert meta["earlier_stages"][0]["sittings"] == sittings
-    with pytest.raises(CheckpointError, match="a new stage needs its other_teacher_training"):
-        train_student(student_cfg, tmp_path / "r", stage2, new_stage_from=other_teacher)
+    # a student whose training state was not kept starts a stage from its weights alone: at
+    # a learning rate of zero they come out as they went in (the observation normalizer's
+    # running statistics go on from theirs), counted on from its iterations
+    bare = tmp_path / "bare" / "llc_student.pt"
+    bare.parent.mkdir()
+    for suffix in (".pt", ".json"):
+        bare.with_suffix(suffix).write_bytes(stage2.with_suffix(suffix).read_bytes())
+    stage3 = tmp_path / "stage3" / "llc_student.pt"
+    assert train_student(replace(student_cfg, iterations=6, learning_rate=0.0),
+                         tmp_path / "stage3_run", stage3, new_stage_from=bare)["iterations"] == 6
+    went_in = load_checkpoint(bare, layout.expected_signature)["state_dict"]
+    came_out = load_checkpoint(stage3, layout.expected_signature)["state_dict"]
+    assert went_in.keys() == came_out.keys()
+    for name, value in went_in.items():
+        if "normalizer" not in name:
+            assert torch.equal(came_out[name], value), name
+    samples = 2 * 4 * 8  # iterations x steps x envs
+    assert came_out["obs_normalizer.count"] == went_in["obs_normalizer.count"] + samples
+    meta = json.loads(stage3.with_suffix(".json").read_text())
+    assert [x["start_iteration"] for x in meta["sittings"]] == [4]
+    assert [x["iterations"] for x in meta["earlier_stages"]] == [3, 4]
+    with pytest.raises(CheckpointError, match="starts from a student checkpoint .this one is "
+                                              "'llc_teacher'. or from its other_teacher_train"):
+        train_student(student_cfg, tmp_path / "r", tmp_path / "r" / "llc_student.pt",
+                      new_stage_from=other_teacher)
 
 
 def test_a_chunk_is_cut_to_what_is_left_of_the_stage_budget():
