@@ -421,12 +421,12 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         log.info("the run has a training state of its own: resuming it, not %s",
                  new_stage_from)
     elif new_stage_from is not None:
-        state, stages = training_state_path(Path(new_stage_from)), earlier_stages(
-            Path(new_stage_from))
-        if state.is_file():
-            seed = (state, Path(new_stage_from))
+        source = Path(new_stage_from)
+        stages = earlier_stages(source)
+        if training_state_path(source).is_file():
+            seed = (training_state_path(source), source)
         else:
-            weights = student_weights(Path(new_stage_from))
+            weights = student_weights(source)
     if seed is None and weights is None and goes_on:
         stages = _metadata(out).get("earlier_stages", [])
     # the checkpoint it goes on from
