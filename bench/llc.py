@@ -3,9 +3,11 @@
 Runs the policy in the training environment (noisy student observations, domain
 randomization) on a terrain generated with a seed never used in training:
 - flat tracking over a command grid (v_x -1..2.5, v_y -0.6..0.6, omega_z -1..1), 10 s each;
-- yaw tracking in both directions; COT and wheel contact at 1.5 m/s on flat ground, the
-  COT that the robots' randomized wheel friction alone costs at the speeds they drove, and
-  the power that driving wheels push into braking ones there;
+- yaw tracking in both directions; COT and wheel contact at 1.5 m/s on flat ground (after
+  the first second, as tracking), the COT that the robots' randomized wheel friction alone
+  costs at the speeds they drove, and the power that driving wheels push into braking ones
+  there. Flat-ground rollouts run up the flat column, headed so that they stay on it
+  (`flat_headings`), and are followed until a robot falls or leaves flat ground;
 - fall rate: 20 s episodes with one random command each, drawn from the full training
   distribution, on tiles of every type, levels 0-4, with the training pushes (with its
   95 % interval, and the falls and episodes of each terrain type);
@@ -29,11 +31,13 @@ from policies.checkpoints import CHECKPOINT_DIR, CheckpointError
 from policies.llc.config import LLCEnvConfig
 from policies.llc.env import LLCEnv
 from policies.llc.policy import LLCPolicy
-from policies.llc.terrain import LEVELS, TYPES, level_parameter
+from policies.llc.terrain import LEVELS, TILE, TYPES, level_parameter
 from sim import metrics
 from sim.robot import constants as rc
 
 HELD_OUT_TERRAIN_SEED = 9001
+FLAT_START_LEVEL = 2  # flat-ground rollouts start at y = 20 m, 60 m below the column's end
+FLAT_COLUMN_END = TILE  # x (m): the flat column (TYPES[0]) ends, the bumpy one begins
 
 
 def _grid() -> np.ndarray:
@@ -42,25 +46,31 @@ def _grid() -> np.ndarray:
 
 
 def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, commands,
-            seed: list[int]) -> dict:
-    """Run every robot once on its tile; logs are cut at each robot's first fall.
+            seed: list[int], yaws: np.ndarray | None = None, flat_only: bool = False) -> dict:
+    """Run every robot once on its tile; `followed` (steps, n) marks the samples logged
+    before its first fall or before it left the terrain (or, with `flat_only`, the flat
+    column), so figures are taken over those only.
 
     Each rollout draws its robots from its own `seed`: until the twelfth sitting they came
     from where the previous rollout had left the generator, which depends on the policy (a
     robot that falls or leaves the terrain is reset with new draws), so two policies met
     other robots from the second rollout on (the same teacher's flat tracking read 0.293 and
-    0.315 in two student benches).
+    0.315 in two student benches). Until the twenty-first sitting the figures were also
+    taken over the samples after a robot's end: a robot reset at its tile accelerated from
+    rest again, and a quarter of the cruising robots had driven onto the bumpy column.
 
     Only terminations are falls: the episode limit is lifted for the rollout, and a robot
     that leaves the terrain (a time-out) stops being followed without counting as a fall."""
     n, steps = env.num_envs, int(seconds / rc.LLC_DT)
     env.max_episode_length = max(env.max_episode_length, steps + 1)
-    env.evaluate(types, levels, commands, seed)
+    env.evaluate(types, levels, commands, seed, yaws)
     policy.reset()
+    wheel_friction = env.actuators.c1[:, -1].copy(), env.actuators.c2[:, -1].copy()
     a = env.index.base_qpos_adr
     start = env.qpos[:, a:a + 2].copy()
     v, omega, contact = np.zeros((steps, n, 3)), np.zeros((steps, n, 3)), np.zeros((steps, n, 4))
     power, circulation = np.zeros((steps, n)), np.zeros((steps, n))
+    followed = np.zeros((steps, n), dtype=bool)
     fell_at = np.full(n, steps)
     left = np.zeros(n, dtype=bool)  # left the terrain: followed no further
     travelled = np.zeros(n)
@@ -68,29 +78,60 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
     for k in range(steps):
         actions = policy.act(obs[policy.group].numpy())
         obs, _, done, extras = env.step(torch.as_tensor(actions, dtype=torch.float32))
+        done = done.numpy()
         s = env._state()
         v[k], omega[k], power[k] = s["v"], s["omega"], env.positive_power
         circulation[k] = env.wheel_circulation
         contact[k] = s["wheel_contact"]
         alive = (fell_at == steps) & ~left
         left |= alive & extras["time_outs"].numpy()
+        if flat_only:  # onto the bumpy column, beside the flat one (x 0..8 m)
+            left |= alive & ~done & (env.qpos[:, a] >= FLAT_COLUMN_END)
         if k < steps - 1:
-            newly = alive & done.numpy() & ~left
+            newly = alive & done & ~left
             fell_at[newly] = k
             on = alive & ~newly & ~left
             travelled[on] = np.linalg.norm(env.qpos[on, a:a + 2] - start[on], axis=1)
+        followed[k] = alive & ~done & ~left  # a robot done at step k was already reset
     return {"v": v, "omega": omega, "power": power, "circulation": circulation,
-            "contact": contact, "fell_at": fell_at, "travelled": travelled, "steps": steps}
+            "contact": contact, "fell_at": fell_at, "travelled": travelled, "steps": steps,
+            "followed": followed, "wheel_friction": wheel_friction}
+
+
+def flat_headings(commands: np.ndarray) -> np.ndarray:
+    """Headings (rad) that keep flat-ground rollouts from `FLAT_START_LEVEL` on the flat column
+    (x 0..8 m, y 0..80 m; the border at x < 0 is flat as well): the first velocity points
+    along +y, or along -y when the robot turns clockwise, so that a straight path runs up
+    the column and a circle's centre lies on the border's side, never over the bumpy column
+    at x > 8 m. With random headings a quarter of the robots cruising at 1.5 m/s drove onto
+    it within 3 s, and more than half were reset (off the terrain, or fallen) before 10 s."""
+    vx, vy, wz = np.asarray(commands, float).T
+    travel = np.where(wz < 0, -np.pi / 2, np.pi / 2)
+    return travel - np.where(np.hypot(vx, vy) > 0, np.arctan2(vy, vx), 0.0)
+
+
+def followed_mean(x: np.ndarray, keep: np.ndarray) -> np.ndarray:
+    """(n,) mean over time of (T, n) `x` where `keep`; NaN for a robot never kept."""
+    count = keep.sum(0)
+    total = np.where(keep, x, 0.0).sum(0)
+    return np.where(count > 0, total / np.maximum(count, 1), np.nan)
 
 
 def _tracking(log: dict, commands: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Per-robot mean |v_xy - cmd| and |omega_z - cmd| after the first second (5 Hz LPF)."""
+    """Per-robot mean |v_xy - cmd| and |omega_z - cmd| after the first second (5 Hz LPF),
+    over the samples followed (all of them in a log without `followed`)."""
     v = metrics.lowpass(log["v"], 1 / rc.LLC_DT)
     w = metrics.lowpass(log["omega"][..., 2], 1 / rc.LLC_DT)
     k0 = int(1.0 / rc.LLC_DT)
-    lin = np.linalg.norm(v[k0:, :, :2] - commands[None, :, :2], axis=2).mean(0)
-    yaw = np.abs(w[k0:] - commands[None, :, 2]).mean(0)
+    keep = log.get("followed", np.ones(v.shape[:2], dtype=bool))[k0:]
+    lin = followed_mean(np.linalg.norm(v[k0:, :, :2] - commands[None, :, :2], axis=2), keep)
+    yaw = followed_mean(np.abs(w[k0:] - commands[None, :, 2]), keep)
     return lin, yaw
+
+
+def _figure(x: float, digits: int) -> float | None:
+    """A figure for the JSON: rounded, None where no sample was followed."""
+    return None if np.isnan(x) else round(float(x), digits)
 
 
 def wheel_friction_cot(speed: np.ndarray, c1: np.ndarray, c2: np.ndarray, mass: float
@@ -172,48 +213,59 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
                               gait_lateral_lift=policy.lateral_lift))
     grid = _grid()
     commands = np.resize(grid, (n, 3))
-    flat = np.zeros(n, int)
+    # every flat-ground rollout runs on the flat column, headed to stay on it
+    flat, flat_level = np.zeros(n, int), np.full(n, FLAT_START_LEVEL)
     seconds = 5.0 if quick else 10.0
-    log = rollout(env, policy, seconds, flat, flat, commands, [seed, 0])
+    log = rollout(env, policy, seconds, flat, flat_level, commands, [seed, 0],
+                  flat_headings(commands), flat_only=True)
     lin, yaw = _tracking(log, commands)
     in_grid = np.arange(n) < len(grid)
     pos, neg = in_grid & (commands[:, 2] > 0), in_grid & (commands[:, 2] < 0)
     straight = in_grid & (commands[:, 1] == 0) & (commands[:, 2] == 0)
     lateral = in_grid & (commands[:, 1] != 0)
     result = {"controller": controller, "quick": quick,
-              "flat_tracking_error_mps": round(float(lin[in_grid].mean()), 3),
+              "flat_tracking_error_mps": _figure(np.nanmean(lin[in_grid]), 3),
               # the grid's parts: v_x alone, and the two thirds of it with v_y = +-0.6
-              "flat_tracking_error_straight_mps": round(float(lin[straight].mean()), 3),
-              "flat_tracking_error_lateral_mps": round(float(lin[lateral].mean()), 3),
-              "yaw_tracking_error_radps": round(float(yaw[pos | neg].mean()), 3),
-              "yaw_tracking_error_pos_radps": round(float(yaw[pos].mean()), 3),
-              "yaw_tracking_error_neg_radps": round(float(yaw[neg].mean()), 3),
+              "flat_tracking_error_straight_mps": _figure(np.nanmean(lin[straight]), 3),
+              "flat_tracking_error_lateral_mps": _figure(np.nanmean(lin[lateral]), 3),
+              "yaw_tracking_error_radps": _figure(np.nanmean(yaw[pos | neg]), 3),
+              "yaw_tracking_error_pos_radps": _figure(np.nanmean(yaw[pos]), 3),
+              "yaw_tracking_error_neg_radps": _figure(np.nanmean(yaw[neg]), 3),
               "flat_grid_falls": int((log["fell_at"][in_grid] < log["steps"]).sum()),
+              # the share of the grid's samples taken (the rest: after a fall, or off flat)
+              "flat_grid_followed": round(float(log["followed"][:, in_grid].mean()), 3),
               # each command of the grid: where the policy tracks and where it does not
               "flat_grid": [{"command": commands[i].tolist(),
-                             "tracking_error_mps": round(float(lin[i]), 3),
-                             "yaw_rate_error_radps": round(float(yaw[i]), 3),
+                             "tracking_error_mps": _figure(lin[i], 3),
+                             "yaw_rate_error_radps": _figure(yaw[i], 3),
                              "fell": bool(log["fell_at"][i] < log["steps"])}
                             for i in np.flatnonzero(in_grid)]}
 
-    cruise = rollout(env, policy, seconds, flat, flat, np.tile([1.5, 0.0, 0.0], (n, 1)),
-                     [seed, 1])
+    cruise_commands = np.tile([1.5, 0.0, 0.0], (n, 1))
+    cruise = rollout(env, policy, seconds, flat, flat_level, cruise_commands, [seed, 1],
+                     flat_headings(cruise_commands), flat_only=True)
     speed = np.linalg.norm(metrics.lowpass(cruise["v"], 1 / rc.LLC_DT)[..., :2], axis=2)
-    moving = speed > metrics.MIN_SPEED
+    # at 1.5 m/s: after the first second, as tracking (from rest the COT reads ~0.5 there)
+    cruising = cruise["followed"].copy()
+    cruising[:int(1.0 / rc.LLC_DT)] = False
+    moving = cruising & (speed > metrics.MIN_SPEED)
     cot = cruise["power"][moving] / (env.index.mass * metrics.GRAVITY * speed[moving])
-    result["cot_flat_1p5mps"] = round(float(cot.mean()), 4) if moving.any() else None
+    result["cot_flat_1p5mps"] = _figure(cot.mean() if moving.any() else np.nan, 4)
     # the share of it that the randomized wheel friction (C1, C2 of each robot) takes anyway
-    wheel = env.actuators.c1[:, -1], env.actuators.c2[:, -1]
-    floor = wheel_friction_cot(speed, wheel[0][None], wheel[1][None], env.index.mass)
-    result["cot_wheel_friction_floor"] = (round(float(floor[moving].mean()), 4)
-                                          if moving.any() else None)
+    c1, c2 = cruise["wheel_friction"]
+    floor = wheel_friction_cot(speed, c1[None], c2[None], env.index.mass)
+    result["cot_wheel_friction_floor"] = _figure(floor[moving].mean() if moving.any() else np.nan,
+                                                 4)
     # the wheels' fight inside it: power that driving wheels push into braking ones (W)
-    result["wheel_power_circulation_w"] = (round(float(cruise["circulation"][moving].mean()), 1)
-                                           if moving.any() else None)
-    result["positive_power_w"] = (round(float(cruise["power"][moving].mean()), 1)
-                                  if moving.any() else None)
-    result["mean_speed_flat_1p5mps"] = round(float(speed[int(1 / rc.LLC_DT):].mean()), 3)
-    result["wheel_contact_ratio_flat"] = round(float(cruise["contact"].mean()), 3)
+    result["wheel_power_circulation_w"] = _figure(
+        cruise["circulation"][moving].mean() if moving.any() else np.nan, 1)
+    result["positive_power_w"] = _figure(
+        cruise["power"][moving].mean() if moving.any() else np.nan, 1)
+    result["mean_speed_flat_1p5mps"] = _figure(
+        speed[cruising].mean() if cruising.any() else np.nan, 3)
+    result["cruise_followed"] = round(float(cruise["followed"].mean()), 3)
+    result["wheel_contact_ratio_flat"] = _figure(
+        cruise["contact"][cruising].mean() if cruising.any() else np.nan, 3)
 
     episodes = 20 if quick else 100
     rng = np.random.default_rng(0)
@@ -242,11 +294,12 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
         result["crossed_per_level"][kind] = crossed
 
     if teacher is not None:
-        tlog = rollout(env, teacher, seconds, flat, flat, commands, [seed, 0])  # the same robots
+        tlog = rollout(env, teacher, seconds, flat, flat_level, commands, [seed, 0],
+                       flat_headings(commands), flat_only=True)  # the same robots
         tlin, _ = _tracking(tlog, commands)
-        result["teacher_flat_tracking_error_mps"] = round(float(tlin[in_grid].mean()), 3)
-        result["student_teacher_gap"] = round(float(lin[in_grid].mean() - tlin[in_grid].mean()),
-                                              3)
+        result["teacher_flat_tracking_error_mps"] = _figure(np.nanmean(tlin[in_grid]), 3)
+        result["student_teacher_gap"] = _figure(
+            np.nanmean(lin[in_grid]) - np.nanmean(tlin[in_grid]), 3)
     single = LLCPolicy.load(controller, 1, folder)
     obs = np.zeros((1, single.obs_dim))
     start = time.perf_counter()

@@ -145,7 +145,7 @@ def summarize(log: DriveLog, cmd: np.ndarray, mass: float, falls: int, controlle
     pos = np.array(log.position)
     settled = t >= 1.0  # the first second is the start-up transient
     speed = metrics.speed(v)
-    moving = speed > metrics.MIN_SPEED
+    moving = settled & (speed > metrics.MIN_SPEED)  # from rest the COT reads ~0.5 at first
     power = np.array(log.positive_power)
     cot = power[moving] / (mass * metrics.GRAVITY * speed[moving])
     return {

@@ -108,9 +108,10 @@ class LLCEnv(VecEnv):
         self.command_scale = c.command_scale_start
         self.positive_power = np.zeros(n)  # W, mean over the last policy step's substeps
         self.wheel_circulation = np.zeros(n)  # W, likewise (metrics.circulating_power)
-        # Evaluation overrides (bench/llc.py): fixed tiles and commands, no pushes.
+        # Evaluation overrides (bench/llc.py): fixed tiles, commands and headings, no pushes.
         self.fixed_tiles: tuple[np.ndarray, np.ndarray] | None = None
         self.fixed_commands: np.ndarray | None = None
+        self.fixed_yaws: np.ndarray | None = None
         self._reset_envs(np.arange(n))
         self._obs = self._observations()
 
@@ -266,13 +267,15 @@ class LLCEnv(VecEnv):
         self.command_scale = float(state["command_scale"])
 
     def evaluate(self, types: np.ndarray, levels: np.ndarray, commands: np.ndarray | None,
-                 seed: int | list[int] | None = None) -> None:
-        """Reset every robot onto the given tiles, with fixed commands (None: random ones).
-        `seed` restarts the random draws first (robots, noise, random commands), so that two
-        policies evaluated from the same seed meet the same robots, whatever came before."""
+                 seed: int | list[int] | None = None, yaws: np.ndarray | None = None) -> None:
+        """Reset every robot onto the given tiles, with fixed commands (None: random ones) and
+        headings (rad; None: random ones). `seed` restarts the random draws first (robots,
+        noise, random commands), so that two policies evaluated from the same seed meet the
+        same robots, whatever came before."""
         if seed is not None:
             self.rng = np.random.default_rng(seed)
         self.fixed_tiles = (np.asarray(types), np.asarray(levels))
+        self.fixed_yaws = None if yaws is None else np.asarray(yaws, float)
         self.fixed_commands = None if commands is None else np.asarray(commands, float)
         self._reset_envs(np.arange(self.num_envs))
         self._obs = self._observations()
@@ -286,7 +289,9 @@ class LLCEnv(VecEnv):
             types, levels = self.curriculum.sample(k)
         self.tile[0][ids], self.tile[1][ids] = types, levels
         centers = self.terrain.tile_center(types, levels) + rng.uniform(-0.3, 0.3, (k, 2))
-        yaws = rng.uniform(-np.pi, np.pi, k)
+        yaws = rng.uniform(-np.pi, np.pi, k)  # drawn either way: the same robots follow
+        if self.fixed_yaws is not None:
+            yaws = self.fixed_yaws[ids]
         ground = self.terrain.height(centers)
         self.batch.reset(ids=ids)
         for j, i in enumerate(ids):

@@ -4,15 +4,19 @@ import numpy as np
 import pytest
 
 from bench.llc import (
+    FLAT_COLUMN_END,
+    FLAT_START_LEVEL,
     _grid,
     _tracking,
     falls_by_terrain,
+    flat_headings,
+    followed_mean,
     highest_level_crossed,
     monotone_success,
     wheel_friction_cot,
     wilson_interval,
 )
-from policies.llc.terrain import TYPES
+from policies.llc.terrain import BORDER, LEVELS, TILE, TYPES
 from sim.robot import constants as rc
 
 
@@ -34,6 +38,56 @@ def test_tracking_errors_of_constant_velocities():
     lin, yaw = _tracking({"v": v, "omega": omega}, np.array([[1.0, 0.0, 1.0], [0.0, 0.6, 0.0]]))
     assert lin == pytest.approx([0.2, 0.3])
     assert yaw == pytest.approx([0.5, 0.0])
+
+
+def test_tracking_is_taken_over_the_followed_samples_only():
+    # 3 s: robot 0 tracks (1, 0, 0) exactly for 2 s, then falls and is reset at rest; its
+    # error counts from 1 s to 2 s only: 0. Robot 1 is never followed after the first second.
+    steps = int(3.0 / rc.LLC_DT)
+    v, omega = np.zeros((steps, 2, 3)), np.zeros((steps, 2, 3))
+    v[:int(2.0 / rc.LLC_DT), 0, 0] = 1.0
+    followed = np.zeros((steps, 2), dtype=bool)
+    followed[:int(2.0 / rc.LLC_DT) - 10, 0] = True  # the 5 Hz filter smears the fall's edge
+    followed[:int(0.5 / rc.LLC_DT), 1] = True
+    commands = np.array([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
+    lin, yaw = _tracking({"v": v, "omega": omega, "followed": followed}, commands)
+    assert lin[0] == pytest.approx(0.0, abs=0.01) and yaw[0] == 0.0
+    assert np.isnan(lin[1]) and np.isnan(yaw[1])
+    # the same log taken whole counts the second after the fall: error 1 m/s there
+    lin, _ = _tracking({"v": v, "omega": omega}, commands)
+    assert lin[0] == pytest.approx(0.5, abs=0.01)
+
+
+def test_followed_mean_by_hand():
+    x = np.array([[1.0, 5.0], [3.0, 7.0], [8.0, 9.0]])
+    keep = np.array([[True, False], [True, False], [False, False]])
+    mean = followed_mean(x, keep)
+    assert mean[0] == 2.0 and np.isnan(mean[1])
+
+
+@pytest.mark.parametrize("command", _grid().tolist() + [[1.5, 0.0, 0.0]])
+def test_flat_headings_keep_each_ideal_path_on_the_flat_column(command):
+    # the flat column is x 0..8 m, the border x < 0 is flat to -8 m (robots leaving the
+    # terrain's inner half, x < -4 m, are followed no further); the bumpy column is x > 8 m
+    assert TYPES[:2] == ("flat", "bumpy") and FLAT_COLUMN_END == TILE == 8.0
+    vx, vy, wz = command
+    yaw = flat_headings(np.array([command]))[0]
+    # the path of a robot that tracks exactly for 10 s from its start (tile centre +-0.3 m)
+    x, y = TILE / 2, (FLAT_START_LEVEL + 0.5) * TILE
+    for _ in range(int(10.0 / rc.LLC_DT)):
+        c, s = np.cos(yaw), np.sin(yaw)
+        x, y = x + (c * vx - s * vy) * rc.LLC_DT, y + (s * vx + c * vy) * rc.LLC_DT
+        yaw += wz * rc.LLC_DT
+        assert -BORDER / 2 + 0.3 < x < FLAT_COLUMN_END - 0.3
+        assert 0.3 < y < LEVELS * TILE - 0.3
+
+
+def test_flat_headings_by_hand():
+    # forward: heading +y; sideways left: heading 0, so that body +y is world +y;
+    # turning clockwise while driving: heading -y, the circle's centre at -x
+    yaws = flat_headings(np.array([[1.0, 0.0, 0.0], [0.0, 0.6, 0.0], [1.0, 0.0, -1.0],
+                                   [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]))
+    assert yaws == pytest.approx([np.pi / 2, 0.0, -np.pi / 2, -np.pi / 2, np.pi / 2])
 
 
 def test_wheel_friction_floor_of_the_cot():

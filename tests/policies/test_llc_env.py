@@ -329,6 +329,19 @@ def test_an_evaluation_seed_draws_the_same_robots_whatever_came_before(env):
         assert np.array_equal(again, before)
 
 
+def test_fixed_headings_turn_the_same_robots(env):
+    tiles, yaws = np.zeros(8, int), np.linspace(-3.0, 3.0, 8)
+    env.evaluate(tiles, tiles, None, seed=[1, 2])
+    mass, commands = env.body_mass[:, env.index.base_body].copy(), env.commands.copy()
+    env.evaluate(tiles, tiles, None, seed=[1, 2], yaws=yaws)
+    assert env._state()["yaw"] == pytest.approx(yaws, abs=1e-6)
+    # the headings replace the drawn ones without shifting any other draw
+    assert np.array_equal(env.body_mass[:, env.index.base_body], mass)
+    assert np.array_equal(env.commands, commands)
+    env.evaluate(tiles, tiles, None, seed=[1, 2])  # and random headings come back
+    assert env._state()["yaw"] != pytest.approx(yaws, abs=1e-3)
+
+
 def test_a_staggered_start_scores_episodes_by_their_own_steps(env):
     # rsl-rl's init_at_random_ep_len sets episode lengths at random, so the first time-out
     # comes early; the score of such an episode is over the steps the robot drove. Standing
