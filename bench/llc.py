@@ -134,6 +134,11 @@ def _figure(x: float, digits: int) -> float | None:
     return None if np.isnan(x) else round(float(x), digits)
 
 
+def _mean_figure(x: np.ndarray, where: np.ndarray, digits: int) -> float | None:
+    """The figure of the mean of `x` over the samples `where`; None if there are none."""
+    return _figure(x[where].mean() if where.any() else np.nan, digits)
+
+
 def wheel_friction_cot(speed: np.ndarray, c1: np.ndarray, c2: np.ndarray, mass: float
                        ) -> np.ndarray:
     """The COT that the wheels' joint friction alone costs a robot rolling at `speed` (m/s)
@@ -249,23 +254,18 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     cruising = cruise["followed"].copy()
     cruising[:int(1.0 / rc.LLC_DT)] = False
     moving = cruising & (speed > metrics.MIN_SPEED)
-    cot = cruise["power"][moving] / (env.index.mass * metrics.GRAVITY * speed[moving])
-    result["cot_flat_1p5mps"] = _figure(cot.mean() if moving.any() else np.nan, 4)
+    cot = cruise["power"] / (env.index.mass * metrics.GRAVITY * np.maximum(speed, 1e-9))
+    result["cot_flat_1p5mps"] = _mean_figure(cot, moving, 4)
     # the share of it that the randomized wheel friction (C1, C2 of each robot) takes anyway
     c1, c2 = cruise["wheel_friction"]
-    floor = wheel_friction_cot(speed, c1[None], c2[None], env.index.mass)
-    result["cot_wheel_friction_floor"] = _figure(floor[moving].mean() if moving.any() else np.nan,
-                                                 4)
+    floor = wheel_friction_cot(np.maximum(speed, 1e-9), c1[None], c2[None], env.index.mass)
+    result["cot_wheel_friction_floor"] = _mean_figure(floor, moving, 4)
     # the wheels' fight inside it: power that driving wheels push into braking ones (W)
-    result["wheel_power_circulation_w"] = _figure(
-        cruise["circulation"][moving].mean() if moving.any() else np.nan, 1)
-    result["positive_power_w"] = _figure(
-        cruise["power"][moving].mean() if moving.any() else np.nan, 1)
-    result["mean_speed_flat_1p5mps"] = _figure(
-        speed[cruising].mean() if cruising.any() else np.nan, 3)
+    result["wheel_power_circulation_w"] = _mean_figure(cruise["circulation"], moving, 1)
+    result["positive_power_w"] = _mean_figure(cruise["power"], moving, 1)
+    result["mean_speed_flat_1p5mps"] = _mean_figure(speed, cruising, 3)
     result["cruise_followed"] = round(float(cruise["followed"].mean()), 3)
-    result["wheel_contact_ratio_flat"] = _figure(
-        cruise["contact"][cruising].mean() if cruising.any() else np.nan, 3)
+    result["wheel_contact_ratio_flat"] = _mean_figure(cruise["contact"].mean(axis=2), cruising, 3)
 
     episodes = 20 if quick else 100
     rng = np.random.default_rng(0)
