@@ -30,7 +30,8 @@ class RewardScales:
     mechanical_power: float = 0.0
     # Per W of wheel power circulating from driving to braking wheels
     # (reward/wheel_power_circulation): the part of the flat-ground COT that no other term
-    # costs. Not yet trained with: off by default.
+    # costs, on rollable ground only. Off by default; the twenty-first sitting's teacher stage
+    # used 0.01 (then charged on all ground).
     wheel_power_circulation: float = 0.0
     # Per wheel in the air on ground it can roll on, where the prior does not step
     # (reward/unprompted_stepping). Off by default, like the power terms: the sixteenth

@@ -201,7 +201,7 @@ class LLCEnv(VecEnv):
             "base_height": rewards.base_height(s["height"]),
             "torque": -tau_sq,
             "mechanical_power": -self.positive_power,
-            "wheel_power_circulation": -self.wheel_circulation,
+            "wheel_power_circulation": -self.wheel_circulation * rollable,
             "joint_motion": rewards.joint_motion(qd_legs, (qd_legs - self.qd_legs_prev)
                                                  / rc.LLC_DT),
             "action_smoothness": rewards.action_smoothness(self.leg_targets, self.leg_targets_1,

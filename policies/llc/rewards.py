@@ -63,7 +63,9 @@ def mechanical_power(tau: np.ndarray, qd: np.ndarray) -> np.ndarray:
 def wheel_power_circulation(tau_wheels: np.ndarray, qd_wheels: np.ndarray) -> np.ndarray:
     # Penalize power that braking wheels absorb while others drive (W): the tenth sitting's
     # teachers pushed ~44 W per hind wheel against front wheels braking ~20 W each at 1.5 m/s.
-    # Unlike mechanical_power it leaves the legs' stepping untaxed.
+    # Unlike mechanical_power it leaves the legs' stepping untaxed. The environment charges it
+    # on rollable ground only, as wheel_split: charged on all ground, the twenty-first
+    # sitting's teacher stage lost the 25 deg descent (17 deg on seed 1, 15 on seed 2).
     return -metrics.circulating_power(tau_wheels, qd_wheels)
 
 

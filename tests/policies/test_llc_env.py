@@ -37,7 +37,14 @@ def test_every_reward_term_is_logged_and_power_is_what_the_bench_counts():
     # the power terms are off by default (docs/llc.md, tenth sitting): switched on here
     scales = RewardScales(mechanical_power=1e-3, wheel_power_circulation=2e-3)
     env = LLCEnv(LLCEnvConfig(num_envs=2, num_threads=1, rewards=scales))
-    _, _, _, extras = env.step(torch.zeros(2, layout.NUM_ACTIONS))
+    # robot 0 on flat ground, robot 1 on a 25 deg descent, both driving off at 1 m/s with the
+    # front wheels aimed faster than the hind ones, so that some wheels brake
+    env.evaluate(np.array([TYPES.index("flat"), TYPES.index("slope_down")]),
+                 np.array([0, LEVELS - 1]), np.array([[1.0, 0.0, 0.0]] * 2), seed=0)
+    actions = torch.zeros(2, layout.NUM_ACTIONS)
+    actions[:, 12:14], actions[:, 14:] = 1.0, -1.0
+    for _ in range(5):
+        _, _, _, extras = env.step(actions)
     assert {f"/reward/{name}" for name in asdict(scales)} <= set(extras["log"])
     # it is the positive mechanical power that the COT of `bench llc` divides
     assert env.positive_power.min() > 0.0
@@ -46,8 +53,10 @@ def test_every_reward_term_is_logged_and_power_is_what_the_bench_counts():
     # the circulating wheel power is a part of the wheels' power, which is a part of it all
     assert (env.wheel_circulation >= 0.0).all()
     assert (env.wheel_circulation <= env.positive_power).all()
+    # ... and it is charged on rollable ground only: robot 0's half of the mean, not robot 1's
+    assert env.wheel_circulation.min() > 0.0
     assert extras["log"]["/reward/wheel_power_circulation"] == pytest.approx(
-        -2e-3 * env.wheel_circulation.mean())
+        -2e-3 * env.wheel_circulation[0] / 2)
 
 
 def test_standing_on_flat_ground_observes_gravity_and_flat_heights(env):
