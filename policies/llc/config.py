@@ -30,8 +30,9 @@ class RewardScales:
     mechanical_power: float = 0.0
     # Per W of wheel power circulating from driving to braking wheels
     # (reward/wheel_power_circulation): the part of the flat-ground COT that no other term
-    # costs, on rollable ground only. Off by default; the twenty-first sitting's teacher stage
-    # used 0.01 (then charged on all ground).
+    # costs, on rollable ground only. Off by default: the twenty-first and twenty-second
+    # sittings' stages used 0.01 (the first charged it on all ground), and under it the
+    # policies drove up to 0.2 m/s faster than commanded (docs/llc.md).
     wheel_power_circulation: float = 0.0
     # Per wheel in the air on ground it can roll on, where the prior does not step
     # (reward/unprompted_stepping). Off by default, like the power terms: the sixteenth
