@@ -43,6 +43,9 @@ class RewardScales:
     # default, like the others; the committed teacher's last stage (seventeenth sitting)
     # used 0.2.
     wheel_split: float = 0.0
+    # Per W of positive leg power where the prior only drives, on rollable ground
+    # (reward/idle_leg_power). Off by default, like the other power terms.
+    idle_leg_power: float = 0.0
     joint_motion: float = 5e-5
     action_smoothness: float = 0.1
     joint_constraint: float = 1.0

@@ -18,6 +18,7 @@ from policies.llc import layout, observe, rewards
 from policies.llc.config import LLCEnvConfig
 from policies.llc.curriculum import TerrainCurriculum
 from policies.llc.terrain import BORDER, LEVELS, ROLLABLE_TYPES, TILE, TYPES, Terrain
+from sim import metrics
 from sim.actuators import NUM_LEG, ActuatorModel
 from sim.robot import constants as rc
 from sim.robot import robot_xml_path
@@ -108,6 +109,7 @@ class LLCEnv(VecEnv):
         self.command_scale = c.command_scale_start
         self.positive_power = np.zeros(n)  # W, mean over the last policy step's substeps
         self.wheel_circulation = np.zeros(n)  # W, likewise (metrics.circulating_power)
+        self.leg_power = np.zeros(n)  # W, likewise: positive power of the leg joints
         # Evaluation overrides (bench/llc.py): fixed tiles, commands and headings, no pushes.
         self.fixed_tiles: tuple[np.ndarray, np.ndarray] | None = None
         self.fixed_commands: np.ndarray | None = None
@@ -128,6 +130,7 @@ class LLCEnv(VecEnv):
         tau_sq = np.zeros(n)
         self.positive_power[:] = 0.0
         self.wheel_circulation[:] = 0.0
+        self.leg_power[:] = 0.0
         for k in range(self.substeps):
             # the previous targets hold until each robot's command latency has passed
             fresh = (k >= self.latency)[:, None]
@@ -142,6 +145,8 @@ class LLCEnv(VecEnv):
             self.positive_power -= rewards.mechanical_power(tau, qd) / self.substeps
             self.wheel_circulation -= rewards.wheel_power_circulation(
                 tau[:, NUM_LEG:], qd[:, NUM_LEG:]) / self.substeps
+            self.leg_power += metrics.positive_power(tau[:, :NUM_LEG],
+                                                     qd[:, :NUM_LEG]) / self.substeps
         self.leg_targets_2, self.leg_targets_1 = self.leg_targets_1, self.leg_targets
         self.leg_targets, self.wheel_targets = new_legs, new_wheels
         self.episode_length_buf += 1
@@ -212,6 +217,8 @@ class LLCEnv(VecEnv):
             "unprompted_stepping": rewards.unprompted_stepping(
                 s["wheel_contact"], layout.stepping_fraction(self.commands), rollable),
             "wheel_split": rewards.wheel_split(self.wheel_targets, s["wheel_contact"], rollable),
+            "idle_leg_power": rewards.idle_leg_power(
+                self.leg_power, layout.stepping_fraction(self.commands), rollable),
             "survival": rewards.survival(self.num_envs),
         }
         weighted = {k: getattr(scales, k) * v for k, v in terms.items()}

@@ -67,6 +67,15 @@ def test_wheel_power_circulation_is_what_driving_wheels_push_into_braking_ones()
     assert rewards.wheel_power_circulation(np.full((1, 4), -4.0), qd)[0] == 0.0
 
 
+def test_idle_leg_power_is_charged_where_the_prior_only_drives_on_rollable_ground():
+    # 30 W in the legs: all of it while driving straight on flat ground, a quarter off for a
+    # command the prior steps a quarter of (0.25), none on a tile it cannot roll on
+    leg_power = np.full(3, 30.0)
+    charged = rewards.idle_leg_power(leg_power, np.array([0.0, 0.25, 0.0]),
+                                     np.array([1.0, 1.0, 0.0]))
+    assert charged.tolist() == pytest.approx([-30.0, -22.5, 0.0])
+
+
 def test_knee_constraint_only_past_the_threshold():
     thresholds = np.array([-0.2, 0.2])  # a front knee (bends negative), a hind knee
     bent = rewards.joint_constraint(np.array([[-1.4, 1.4]]), thresholds)
