@@ -5,9 +5,10 @@ randomization) on a terrain generated with a seed never used in training:
 - flat tracking over a command grid (v_x -1..2.5, v_y -0.6..0.6, omega_z -1..1), 10 s each;
 - yaw tracking in both directions; COT and wheel contact at 1.5 m/s on flat ground (after
   the first second, as tracking), the COT that the robots' randomized wheel friction alone
-  costs at the speeds they drove, and the power that driving wheels push into braking ones
-  there. Flat-ground rollouts run up the flat column, headed so that they stay on it
-  (`flat_headings`), and are followed until a robot falls or leaves flat ground;
+  costs at the speeds they drove, the power that driving wheels push into braking ones
+  there, and the legs' power. Flat-ground rollouts run up the flat column, headed so that
+  they stay on it (`flat_headings`), and are followed until a robot falls or leaves flat
+  ground;
 - fall rate: 20 s episodes with one random command each, drawn from the full training
   distribution, on tiles of every type, levels 0-4, with the training pushes (with its
   95 % interval, and the falls and episodes of each terrain type);
@@ -69,7 +70,7 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
     a = env.index.base_qpos_adr
     start = env.qpos[:, a:a + 2].copy()
     v, omega, contact = np.zeros((steps, n, 3)), np.zeros((steps, n, 3)), np.zeros((steps, n, 4))
-    power, circulation = np.zeros((steps, n)), np.zeros((steps, n))
+    power, circulation, legs = np.zeros((steps, n)), np.zeros((steps, n)), np.zeros((steps, n))
     followed = np.zeros((steps, n), dtype=bool)
     fell_at = np.full(n, steps)
     left = np.zeros(n, dtype=bool)  # left the terrain: followed no further
@@ -81,7 +82,7 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
         done = done.numpy()
         s = env._state()
         v[k], omega[k], power[k] = s["v"], s["omega"], env.positive_power
-        circulation[k] = env.wheel_circulation
+        circulation[k], legs[k] = env.wheel_circulation, env.leg_power
         contact[k] = s["wheel_contact"]
         alive = (fell_at == steps) & ~left
         left |= alive & extras["time_outs"].numpy()
@@ -93,7 +94,7 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
             on = alive & ~newly & ~left
             travelled[on] = np.linalg.norm(env.qpos[on, a:a + 2] - start[on], axis=1)
         followed[k] = alive & ~done & ~left  # a robot done at step k was already reset
-    return {"v": v, "omega": omega, "power": power, "circulation": circulation,
+    return {"v": v, "omega": omega, "power": power, "circulation": circulation, "legs": legs,
             "contact": contact, "fell_at": fell_at, "travelled": travelled, "steps": steps,
             "followed": followed, "wheel_friction": wheel_friction}
 
@@ -263,6 +264,8 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     # the wheels' fight inside it: power that driving wheels push into braking ones (W)
     result["wheel_power_circulation_w"] = _mean_figure(cruise["circulation"], moving, 1)
     result["positive_power_w"] = _mean_figure(cruise["power"], moving, 1)
+    # ... and the legs' share of it, which a robot that only drives needs none of
+    result["leg_power_w"] = _mean_figure(cruise["legs"], moving, 1)
     result["mean_speed_flat_1p5mps"] = _mean_figure(speed, cruising, 3)
     result["cruise_followed"] = round(float(cruise["followed"].mean()), 3)
     result["wheel_contact_ratio_flat"] = _mean_figure(cruise["contact"].mean(axis=2), cruising, 3)
