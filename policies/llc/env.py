@@ -198,6 +198,7 @@ class LLCEnv(VecEnv):
         qd_legs = self.qvel[:, idx.dof_adr[:NUM_LEG]]
         q_legs = self.qpos[:, idx.qpos_adr[:NUM_LEG]]
         rollable = self.rollable_types[self.tile[0]]
+        prior_stepping = layout.stepping_fraction(self.commands)
         terms = {
             "lin_vel_tracking": rewards.lin_vel_tracking(s["v"][:, :2], self.commands[:, :2]),
             "ang_vel_tracking": rewards.ang_vel_tracking(s["omega"][:, 2], self.commands[:, 2]),
@@ -215,10 +216,9 @@ class LLCEnv(VecEnv):
                                                          self.knee_threshold),
             "body_contact": rewards.body_contact(s["other_contact"]),
             "unprompted_stepping": rewards.unprompted_stepping(
-                s["wheel_contact"], layout.stepping_fraction(self.commands), rollable),
+                s["wheel_contact"], prior_stepping, rollable),
             "wheel_split": rewards.wheel_split(self.wheel_targets, s["wheel_contact"], rollable),
-            "idle_leg_power": rewards.idle_leg_power(
-                self.leg_power, layout.stepping_fraction(self.commands), rollable),
+            "idle_leg_power": rewards.idle_leg_power(self.leg_power, prior_stepping, rollable),
             "survival": rewards.survival(self.num_envs),
         }
         weighted = {k: getattr(scales, k) * v for k, v in terms.items()}

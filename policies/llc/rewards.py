@@ -74,7 +74,7 @@ def idle_leg_power(leg_power: np.ndarray, prior_stepping: np.ndarray,
     # Penalize positive power of the 12 leg joints (W) where the ground lets the wheels roll
     # and the gait prior does not step: a driving robot's legs only hold its weight, which
     # costs no mechanical work. The twenty-second sitting's teacher spent 30 W in its legs
-    # cruising at 1.5 m/s on flat ground, the committed one 14 W; no other term costs those
+    # cruising at 1.5 m/s on flat ground, the seventeenth's 14 W; no other term costs those
     # watts but mechanical_power, which taxes the wheels' friction as well.
     return -leg_power * (1.0 - prior_stepping) * rollable
 
