@@ -18,6 +18,9 @@ class RewardScales:
     # after 260 iterations where zero action turns at ~0.5: the hip torques of the scrub
     # (1e-5 x ~60^2 Nm^2 per HAA) cost about what the better turn earned. 2.0 from there on.
     ang_vel_tracking: float = 2.0
+    # Per m/s of horizontal velocity error (reward/lin_vel_error), beside lin_vel_tracking:
+    # off by default, as every term added after the committed pair's stages.
+    lin_vel_error: float = 0.0
     base_motion: float = 0.5
     orientation: float = -1.0
     base_height: float = -2.0

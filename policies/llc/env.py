@@ -201,6 +201,7 @@ class LLCEnv(VecEnv):
         prior_stepping = layout.stepping_fraction(self.commands)
         terms = {
             "lin_vel_tracking": rewards.lin_vel_tracking(s["v"][:, :2], self.commands[:, :2]),
+            "lin_vel_error": rewards.lin_vel_error(s["v"][:, :2], self.commands[:, :2]),
             "ang_vel_tracking": rewards.ang_vel_tracking(s["omega"][:, 2], self.commands[:, 2]),
             "base_motion": rewards.base_motion(s["v"][:, 2], s["omega"][:, 0], s["omega"][:, 1]),
             "orientation": rewards.orientation(s["rot"][:, 2, 2]),

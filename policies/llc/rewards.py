@@ -28,6 +28,15 @@ def lin_vel_tracking(v_xy: np.ndarray, v_des: np.ndarray) -> np.ndarray:
     return np.where(standing, still, moving)
 
 
+def lin_vel_error(v_xy: np.ndarray, v_des: np.ndarray) -> np.ndarray:
+    # Penalize the horizontal velocity error |v_xy - v_des| (m/s), the figure `bench llc`
+    # reports. lin_vel_tracking's exp(-2 e^2) is flat near e = 0 and its progress term ignores
+    # the error across the command, so it barely pays for the last 0.1-0.3 m/s: the
+    # twenty-third sitting's teachers trotted sideways with v_x 0.1-0.3 m/s above the command
+    # (docs/llc.md, twenty-fourth sitting). This one costs every 0.1 m/s the same.
+    return -np.linalg.norm(v_xy - v_des, axis=1)
+
+
 def ang_vel_tracking(omega_z: np.ndarray, omega_des: np.ndarray) -> np.ndarray:
     # Follow the yaw-rate command.
     return np.exp(-2.0 * (omega_z - omega_des) ** 2)

@@ -36,7 +36,7 @@ def test_reset_and_step_shapes_without_nan(env):
 def test_every_reward_term_is_logged_and_power_is_what_the_bench_counts():
     # the power terms are off by default (docs/llc.md, tenth sitting): switched on here
     scales = RewardScales(mechanical_power=1e-3, wheel_power_circulation=2e-3,
-                          idle_leg_power=3e-3)
+                          idle_leg_power=3e-3, lin_vel_error=0.5)
     env = LLCEnv(LLCEnvConfig(num_envs=2, num_threads=1, rewards=scales))
     # robot 0 on flat ground, robot 1 on a 25 deg descent, both driving off at 1 m/s with the
     # front wheels aimed faster than the hind ones, so that some wheels brake
@@ -62,6 +62,10 @@ def test_every_reward_term_is_logged_and_power_is_what_the_bench_counts():
     # prior only drives for a straight command)
     assert (env.leg_power > 0.0).all() and (env.leg_power < env.positive_power).all()
     assert extras["log"]["/reward/idle_leg_power"] == pytest.approx(-3e-3 * env.leg_power[0] / 2)
+    # the velocity error is taken on the horizontal base velocity against the command
+    v_xy = env._state()["v"][:, :2]
+    assert extras["log"]["/reward/lin_vel_error"] == pytest.approx(
+        -0.5 * np.linalg.norm(v_xy - [1.0, 0.0], axis=1).mean())
 
 
 def test_standing_on_flat_ground_observes_gravity_and_flat_heights(env):

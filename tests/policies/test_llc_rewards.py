@@ -22,6 +22,15 @@ def test_lin_vel_tracking_costs_overshooting_as_much_as_undershooting():
     assert out == pytest.approx([np.exp(-0.5) + 1.5, np.exp(-0.5) + 1.5, 1.0 + 2.25])
 
 
+def test_lin_vel_error_is_the_benchs_error_in_every_direction():
+    # the ninth-stage teacher's sideways trot: (1.3, 0.7) m/s for (1, 0.6) is 0.3 ahead and 0.1
+    # across, |(0.3, 0.1)| = 0.316; across the command only (0.2 of v_x for (0, 0.6)) costs
+    # 0.2, which lin_vel_tracking's progress term does not see; on the command it costs nothing
+    v = np.array([[1.3, 0.7], [0.2, 0.6], [1.0, 0.6]])
+    cmd = np.array([[1.0, 0.6], [0.0, 0.6], [1.0, 0.6]])
+    assert rewards.lin_vel_error(v, cmd) == pytest.approx([-np.sqrt(0.1), -0.2, 0.0])
+
+
 def test_ang_vel_tracking_and_base_motion():
     assert rewards.ang_vel_tracking(np.array([0.5]), np.array([1.0]))[0] == pytest.approx(
         np.exp(-0.5))
