@@ -2,8 +2,10 @@
 
 Each tile (terrain type, level) is a terrain parameter c_T. Its fitness is the policy's mean
 success score nu when that lies inside (t_l, t_h), else 0: too easy or too hard parameters are
-not sampled. Unseen levels open once the level below them is no longer too hard, and mastered
-ones keep a small probability so that they are not forgotten. nu = 1 for a step whose velocity
+not sampled. Unseen levels open once the level below them is no longer too hard, mastered
+ones keep a small probability so that they are not forgotten, and too hard ones a small
+probability so that their estimate follows the policy (a level opens on the estimate of the
+one below it, which only episodes played there update). nu = 1 for a step whose velocity
 tracking error is below 20 % of the commanded speed.
 """
 
@@ -22,6 +24,11 @@ class CurriculumConfig:
     t_high: float = 0.8
     ema: float = 0.2  # weight of a new episode in a tile's success estimate
     mastered_weight: float = 0.1
+    # An open tile whose estimate is <= t_low. With exploration alone (5 % of the resets over
+    # 60 open tiles, 0.08 % each) the stairs_up levels of 8.3-11.7 cm risers sat at
+    # 0.12-0.27 in every teacher from the sixteenth to the twenty-fifth sitting, and no level
+    # above 11.7 cm ever opened: the stages hardly trained on the stairs that the bench falls on.
+    too_hard_weight: float = 0.1
     exploration: float = 0.05  # probability of a uniformly drawn open tile
     # Finished episodes on the flat tile before any other tile opens (~85 PPO iterations).
     # Without it, terrain levels opened within 30 iterations while 65 % of the episodes still
@@ -60,7 +67,9 @@ class TerrainCurriculum:
         open_ = self.open_tiles()
         fresh = open_ & np.isnan(s)  # unseen but reachable: try them
         mastered = np.nan_to_num(s) >= cfg.t_high
-        w = (fitness + fresh * 1.0 + mastered * cfg.mastered_weight) * open_
+        too_hard = np.nan_to_num(s, nan=1.0) <= cfg.t_low
+        w = (fitness + fresh * 1.0 + mastered * cfg.mastered_weight
+             + too_hard * cfg.too_hard_weight) * open_
         if w.sum() == 0:  # everything too hard: fall back to the easiest open level
             w[:, 0] = open_[:, 0]
         return w

@@ -297,7 +297,30 @@ def test_minimal_criterion_filter_keeps_the_learnable_band():
     assert w[0, 1] == 1.0 and w[1, 1] == 1.0  # opened by a feasible level below, unseen
     assert w[0, 2] == 0.0  # not open yet
     cur.update(np.array([0]), np.array([1]), np.array([0.1]))
-    assert cur.weights()[0, 1] == 0.0  # too hard: filtered out
+    assert cur.weights()[0, 1] == pytest.approx(0.1)  # too hard: kept with a small weight
+    assert cur.weights()[0, 2] == 0.0  # ... and the level above it stays shut
+    # with no weight for too hard tiles, the filter of the paper drops them
+    strict = TerrainCurriculum(2, 3, replace(cur.cfg, too_hard_weight=0.0))
+    strict.load_state(cur.state())
+    assert strict.weights()[0, 1] == 0.0
+
+
+def test_a_too_hard_tile_is_played_and_its_level_above_opens_once_it_is_learnt():
+    """Like the stairs column of the twenty-fifth sitting: level 1 too hard (0.2 <= t_l), the
+    level above it shut. Weights 0.1 + 0.5 + 1.0 (flat) and 0.5 + 0.1 (stairs): level 1 gets
+    0.1 / 2.2 of the resets, and once its episodes score above t_l the level above opens."""
+    cfg = CurriculumConfig(t_low=0.25, t_high=0.8, exploration=0.0, flat_warmup_episodes=0)
+    cur = TerrainCurriculum(2, 3, cfg, seed=3)
+    cur.load_state({"success": [[0.9, 0.5, -1], [0.5, 0.2, -1]], "episodes": 0})
+    # flat: mastered 0.1, 0.5 in band, level 2 unseen but open (1.0); stairs: 0.5, 0.1, shut
+    w = cur.weights()
+    assert w == pytest.approx(np.array([[0.1, 0.5, 1.0], [0.5, 0.1, 0.0]]))
+    types, levels = cur.sample(22000)
+    assert ((types == 1) & (levels == 1)).mean() == pytest.approx(0.1 / 2.2, abs=0.005)
+    cur.update(np.array([1] * 3), np.array([1] * 3), np.array([0.6] * 3))
+    # 0.2 -> 0.28 -> 0.344 -> 0.395 (ema 0.2): in the band, and stairs level 2 opens
+    assert cur.success[1, 1] == pytest.approx(0.3952)
+    assert cur.weights()[1, 1] == pytest.approx(0.3952) and cur.weights()[1, 2] == 1.0
 
 
 def test_curriculum_state_round_trip_keeps_unseen_tiles_unseen():
