@@ -1,11 +1,11 @@
 """Terrain-parameter filter of the paper ("Filtering Terrain Parameters", after Lee et al. 2020).
 
 Each tile (terrain type, level) is a terrain parameter c_T. Its fitness is the policy's mean
-success score nu when that lies inside (t_l, t_h), else 0: too easy or too hard parameters are
-not sampled. Unseen levels open once the level below them is no longer too hard, mastered
-ones keep a small probability so that they are not forgotten, and too hard ones a small
-probability so that their estimate follows the policy (a level opens on the estimate of the
-one below it, which only episodes played there update). nu = 1 for a step whose velocity
+success score nu when that lies inside (t_l, t_h), else 0: the filter drops too easy and too
+hard parameters. Unseen levels open once the level below them is no longer too hard. Mastered
+ones keep a small probability so that they are not forgotten, and too hard ones one as well,
+so that their estimate follows the policy (a level opens on the estimate of the one below it,
+which only episodes played there update). nu = 1 for a step whose velocity
 tracking error is below 20 % of the commanded speed.
 """
 
@@ -26,8 +26,9 @@ class CurriculumConfig:
     mastered_weight: float = 0.1
     # An open tile whose estimate is <= t_low. With exploration alone (5 % of the resets over
     # 60 open tiles, 0.08 % each) the stairs_up levels of 8.3-11.7 cm risers sat at
-    # 0.12-0.27 in every teacher from the sixteenth to the twenty-fifth sitting, and no level
-    # above 11.7 cm ever opened: the stages hardly trained on the stairs that the bench falls on.
+    # 0.12-0.27 in every teacher from the sixteenth sitting until this weight (twenty-fifth),
+    # and no level above 11.7 cm ever opened: the stages hardly trained on the stairs that the
+    # bench falls on.
     too_hard_weight: float = 0.1
     exploration: float = 0.05  # probability of a uniformly drawn open tile
     # Finished episodes on the flat tile before any other tile opens (~85 PPO iterations).
