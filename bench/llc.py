@@ -11,7 +11,8 @@ randomization) on a terrain generated with a seed never used in training:
   ground;
 - fall rate: 20 s episodes with one random command each, drawn from the full training
   distribution, on tiles of every type, levels 0-4, with the training pushes (with its
-  95 % interval, and the falls and episodes of each terrain type);
+  95 % interval, the falls and episodes of each start tile's terrain type, and the falls
+  per terrain type of the tile where they happened);
 - max step up / down, max slope down (and up) and max stair riser at 1 m/s: the highest tile
   level crossed by >= half of the robots (start 1.5 m from the edge; success = 2.5 m travelled
   without a fall), on success rates fitted non-increasing in the level, so that one level
@@ -75,8 +76,10 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
     fell_at = np.full(n, steps)
     left = np.zeros(n, dtype=bool)  # left the terrain: followed no further
     travelled = np.zeros(n)
+    fell_xy = np.full((n, 2), np.nan)  # where each robot was at its fall (before the reset)
     obs = env.get_observations()
     for k in range(steps):
+        before = env.qpos[:, a:a + 2].copy()
         actions = policy.act(obs[policy.group].numpy())
         obs, _, done, extras = env.step(torch.as_tensor(actions, dtype=torch.float32))
         done = done.numpy()
@@ -91,12 +94,13 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
         if k < steps - 1:
             newly = alive & done & ~left
             fell_at[newly] = k
+            fell_xy[newly] = before[newly]
             on = alive & ~newly & ~left
             travelled[on] = np.linalg.norm(env.qpos[on, a:a + 2] - start[on], axis=1)
         followed[k] = alive & ~done & ~left  # a robot done at step k was already reset
     return {"v": v, "omega": omega, "power": power, "circulation": circulation, "legs": legs,
-            "contact": contact, "fell_at": fell_at, "travelled": travelled, "steps": steps,
-            "followed": followed, "wheel_friction": wheel_friction}
+            "contact": contact, "fell_at": fell_at, "fell_xy": fell_xy, "travelled": travelled,
+            "steps": steps, "followed": followed, "wheel_friction": wheel_friction}
 
 
 def flat_headings(commands: np.ndarray) -> np.ndarray:
@@ -162,6 +166,20 @@ def falls_by_terrain(types: np.ndarray, fell: np.ndarray) -> dict[str, list[int]
     """[falls, episodes] per terrain type (`TYPES` indices in `types`), for the types drawn."""
     return {name: [int(fell[types == i].sum()), int((types == i).sum())]
             for i, name in enumerate(TYPES) if (types == i).any()}
+
+
+def falls_by_tile_at_fall(xy: np.ndarray) -> dict[str, int]:
+    """Falls per terrain type of the tile under the robot when it fell (`xy`: (k, 2) map
+    positions; "border" for the flat margin around the grid). At the mixed rollout's speeds
+    a robot leaves its start tile within seconds: of the committed student's 13 falls on
+    seed 1 (twenty-sixth sitting), 6 were on a tile of another type than the start, and one
+    on the border."""
+    column = np.floor(np.asarray(xy)[:, 0] / TILE).astype(int)
+    row = np.floor(np.asarray(xy)[:, 1] / TILE).astype(int)
+    inside = (column >= 0) & (column < len(TYPES)) & (row >= 0) & (row < LEVELS)
+    names = np.where(inside, np.array(TYPES)[np.clip(column, 0, len(TYPES) - 1)], "border")
+    return {name: int((names == name).sum()) for name in (*TYPES, "border")
+            if (names == name).any()}
 
 
 def monotone_success(crossed: np.ndarray, robots: np.ndarray) -> np.ndarray:
@@ -284,6 +302,7 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     result["fall_rate_episodes"] = episodes
     result["fall_rate_ci95"] = [round(x, 3) for x in wilson_interval(int(fell.sum()), episodes)]
     result["falls_by_terrain"] = falls_by_terrain(mixed_types[:episodes], fell)
+    result["falls_by_tile_at_fall"] = falls_by_tile_at_fall(mixed["fell_xy"][:episodes][fell])
 
     per_level = max(1, n // LEVELS)
     result["crossed_per_level"] = {"robots_per_level": per_level}

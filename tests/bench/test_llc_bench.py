@@ -9,6 +9,7 @@ from bench.llc import (
     _grid,
     _tracking,
     falls_by_terrain,
+    falls_by_tile_at_fall,
     flat_headings,
     followed_mean,
     highest_level_crossed,
@@ -106,6 +107,17 @@ def test_falls_are_counted_per_terrain_type_drawn():
                       TYPES.index("stairs_up"), TYPES.index("stairs_up")])
     fell = np.array([False, True, True, True, False])
     assert falls_by_terrain(types, fell) == {"flat": [1, 2], "stairs_up": [2, 3]}
+
+
+def test_falls_are_placed_on_the_tile_under_the_robot():
+    # columns are types, rows levels, 8 m tiles: (3.0, 75.0) is flat level 9, (60.0, 4.0)
+    # stairs_down (column 7, 56..64 m) level 0, (33.0, 41.0) and (36.0, 2.0) step_up
+    # (column 4, 32..40 m); (-2.0, 10.0) and (20.0, 81.0) lie on the border (x < 0; y > 80)
+    assert TILE == 8.0 and LEVELS == 10 and TYPES[0] == "flat" and TYPES[7] == "stairs_down"
+    xy = np.array([[3.0, 75.0], [60.0, 4.0], [33.0, 41.0], [-2.0, 10.0], [20.0, 81.0],
+                   [36.0, 2.0]])
+    assert falls_by_tile_at_fall(xy) == {"flat": 1, "step_up": 2, "stairs_down": 1,
+                                         "border": 2}
 
 
 def test_monotone_fit_pools_a_level_that_fewer_robots_cross_than_harder_ones():
