@@ -11,8 +11,8 @@ randomization) on a terrain generated with a seed never used in training:
   ground;
 - fall rate: 20 s episodes with one random command each, drawn from the full training
   distribution, on tiles of every type, levels 0-4, with the training pushes (with its
-  95 % interval, the falls and episodes of each start tile's terrain type, and the falls
-  per terrain type of the tile where they happened);
+  95 % interval, the falls and episodes of each start tile's terrain type and of each band
+  of commanded speed, and the falls per terrain type of the tile where they happened);
 - max step up / down, max slope down (and up) and max stair riser at 1 m/s: the highest tile
   level crossed by >= half of the robots (start 1.5 m from the edge; success = 2.5 m travelled
   without a fall), on success rates fitted non-increasing in the level, so that one level
@@ -66,6 +66,7 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
     n, steps = env.num_envs, int(seconds / rc.LLC_DT)
     env.max_episode_length = max(env.max_episode_length, steps + 1)
     env.evaluate(types, levels, commands, seed, yaws)
+    first_commands = env.commands.copy()  # drawn by `evaluate` where `commands` is None
     policy.reset()
     wheel_friction = env.actuators.c1[:, -1].copy(), env.actuators.c2[:, -1].copy()
     a = env.index.base_qpos_adr
@@ -100,7 +101,8 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
         followed[k] = alive & ~done & ~left  # a robot done at step k was already reset
     return {"v": v, "omega": omega, "power": power, "circulation": circulation, "legs": legs,
             "contact": contact, "fell_at": fell_at, "fell_xy": fell_xy, "travelled": travelled,
-            "steps": steps, "followed": followed, "wheel_friction": wheel_friction}
+            "steps": steps, "followed": followed, "wheel_friction": wheel_friction,
+            "commands": first_commands}
 
 
 def flat_headings(commands: np.ndarray) -> np.ndarray:
@@ -180,6 +182,17 @@ def falls_by_tile_at_fall(xy: np.ndarray) -> dict[str, int]:
     names = np.where(inside, np.array(TYPES)[np.clip(column, 0, len(TYPES) - 1)], "border")
     return {name: int((names == name).sum()) for name in (*TYPES, "border")
             if (names == name).any()}
+
+
+def falls_by_command_speed(commands: np.ndarray, fell: np.ndarray) -> dict[str, list[int]]:
+    """[falls, episodes] per band of commanded planar speed |(v_x, v_y)| (m/s): the mixed
+    rollout draws speeds up to 2.8 m/s, above the paper's missions' 1.68 m/s mean, and the
+    committed student's falls gather at the fast end (twenty-sixth sitting, docs/llc.md)."""
+    speed = np.hypot(commands[:, 0], commands[:, 1])
+    bands = {"<1": (0.0, 1.0), "1-1.5": (1.0, 1.5), "1.5-2": (1.5, 2.0), ">=2": (2.0, np.inf)}
+    return {name: [int(fell[(speed >= lo) & (speed < hi)].sum()),
+                   int(((speed >= lo) & (speed < hi)).sum())]
+            for name, (lo, hi) in bands.items()}
 
 
 def monotone_success(crossed: np.ndarray, robots: np.ndarray) -> np.ndarray:
@@ -303,6 +316,7 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     result["fall_rate_ci95"] = [round(x, 3) for x in wilson_interval(int(fell.sum()), episodes)]
     result["falls_by_terrain"] = falls_by_terrain(mixed_types[:episodes], fell)
     result["falls_by_tile_at_fall"] = falls_by_tile_at_fall(mixed["fell_xy"][:episodes][fell])
+    result["falls_by_command_speed"] = falls_by_command_speed(mixed["commands"][:episodes], fell)
 
     per_level = max(1, n // LEVELS)
     result["crossed_per_level"] = {"robots_per_level": per_level}

@@ -8,6 +8,7 @@ from bench.llc import (
     FLAT_START_LEVEL,
     _grid,
     _tracking,
+    falls_by_command_speed,
     falls_by_terrain,
     falls_by_tile_at_fall,
     flat_headings,
@@ -107,6 +108,16 @@ def test_falls_are_counted_per_terrain_type_drawn():
                       TYPES.index("stairs_up"), TYPES.index("stairs_up")])
     fell = np.array([False, True, True, True, False])
     assert falls_by_terrain(types, fell) == {"flat": [1, 2], "stairs_up": [2, 3]}
+
+
+def test_falls_are_counted_per_band_of_commanded_speed():
+    # planar speeds 0, 0.6, hypot(0.6, 0.8) = 1.0 (the band's lower edge), 1.5, 1.9, 2.5 and
+    # hypot(2.5, 1.2) = 2.77, the fastest draw; the last three fell
+    commands = np.array([[0.0, 0.0, 1.0], [-0.6, 0.0, 0.0], [0.6, 0.8, 0.0], [1.5, 0.0, 0.0],
+                         [0.0, -1.9, 0.0], [2.5, 0.0, -1.5], [-2.5, 1.2, 0.0]])
+    fell = np.array([False, False, False, False, True, True, True])
+    assert falls_by_command_speed(commands, fell) == {
+        "<1": [0, 2], "1-1.5": [0, 1], "1.5-2": [1, 2], ">=2": [2, 2]}
 
 
 def test_falls_are_placed_on_the_tile_under_the_robot():
