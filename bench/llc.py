@@ -190,9 +190,8 @@ def falls_by_command_speed(commands: np.ndarray, fell: np.ndarray) -> dict[str, 
     committed student's falls gather at the fast end (twenty-sixth sitting, docs/llc.md)."""
     speed = np.hypot(commands[:, 0], commands[:, 1])
     bands = {"<1": (0.0, 1.0), "1-1.5": (1.0, 1.5), "1.5-2": (1.5, 2.0), ">=2": (2.0, np.inf)}
-    return {name: [int(fell[(speed >= lo) & (speed < hi)].sum()),
-                   int(((speed >= lo) & (speed < hi)).sum())]
-            for name, (lo, hi) in bands.items()}
+    masks = {name: (speed >= lo) & (speed < hi) for name, (lo, hi) in bands.items()}
+    return {name: [int(fell[m].sum()), int(m.sum())] for name, m in masks.items()}
 
 
 def monotone_success(crossed: np.ndarray, robots: np.ndarray) -> np.ndarray:
