@@ -12,7 +12,8 @@ randomization) on a terrain generated with a seed never used in training:
 - fall rate: 20 s episodes with one random command each, drawn from the full training
   distribution, on tiles of every type, levels 0-4, with the training pushes (with its
   95 % interval, the falls and episodes of each start tile's terrain type and of each band
-  of commanded speed, and the falls per terrain type of the tile where they happened);
+  of commanded speed, the falls per terrain type of the tile where they happened, and per
+  cause: tipped over, base on the ground, or base low);
 - max step up / down, max slope down (and up) and max stair riser at 1 m/s: the highest tile
   level crossed by >= half of the robots (start 1.5 m from the edge; success = 2.5 m travelled
   without a fall), on success rates fitted non-increasing in the level, so that one level
@@ -32,6 +33,7 @@ import torch
 from policies.checkpoints import CHECKPOINT_DIR, CheckpointError
 from policies.llc.config import LLCEnvConfig
 from policies.llc.env import LLCEnv
+from policies.llc.observe import FALL_CAUSES
 from policies.llc.policy import LLCPolicy
 from policies.llc.terrain import LEVELS, TILE, TYPES, level_parameter
 from sim import metrics
@@ -78,6 +80,7 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
     left = np.zeros(n, dtype=bool)  # left the terrain: followed no further
     travelled = np.zeros(n)
     fell_xy = np.full((n, 2), np.nan)  # where each robot was at its fall (before the reset)
+    fell_causes = np.zeros((n, len(FALL_CAUSES)), dtype=bool)  # which criteria it met there
     obs = env.get_observations()
     for k in range(steps):
         before = env.qpos[:, a:a + 2].copy()
@@ -96,11 +99,13 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
             newly = alive & done & ~left
             fell_at[newly] = k
             fell_xy[newly] = before[newly]
+            fell_causes[newly] = np.stack([env.fall_causes[c] for c in FALL_CAUSES], 1)[newly]
             on = alive & ~newly & ~left
             travelled[on] = np.linalg.norm(env.qpos[on, a:a + 2] - start[on], axis=1)
         followed[k] = alive & ~done & ~left  # a robot done at step k was already reset
     return {"v": v, "omega": omega, "power": power, "circulation": circulation, "legs": legs,
-            "contact": contact, "fell_at": fell_at, "fell_xy": fell_xy, "travelled": travelled,
+            "contact": contact, "fell_at": fell_at, "fell_xy": fell_xy,
+            "fell_causes": fell_causes, "travelled": travelled,
             "steps": steps, "followed": followed, "wheel_friction": wheel_friction,
             "commands": first_commands}
 
@@ -182,6 +187,16 @@ def falls_by_tile_at_fall(xy: np.ndarray) -> dict[str, int]:
     names = np.where(inside, np.array(TYPES)[np.clip(column, 0, len(TYPES) - 1)], "border")
     return {name: int((names == name).sum()) for name in (*TYPES, "border")
             if (names == name).any()}
+
+
+def falls_by_cause(causes: np.ndarray) -> dict[str, int]:
+    """Falls per cause (`causes`: (k, 3) flags in `FALL_CAUSES` order, one row per fall): a
+    robot that tipped past 72 deg is a flip whatever else touched; one that did not but hit
+    the ground with its base bottomed out; "low" is a base under 0.2 m without either."""
+    causes = np.asarray(causes, dtype=bool).reshape(-1, len(FALL_CAUSES))
+    contact, flipped, low = causes.T
+    return {"flipped": int(flipped.sum()), "base_contact": int((contact & ~flipped).sum()),
+            "low": int((low & ~contact & ~flipped).sum())}
 
 
 def falls_by_command_speed(commands: np.ndarray, fell: np.ndarray) -> dict[str, list[int]]:
@@ -316,6 +331,7 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     result["falls_by_terrain"] = falls_by_terrain(mixed_types[:episodes], fell)
     result["falls_by_tile_at_fall"] = falls_by_tile_at_fall(mixed["fell_xy"][:episodes][fell])
     result["falls_by_command_speed"] = falls_by_command_speed(mixed["commands"][:episodes], fell)
+    result["falls_by_cause"] = falls_by_cause(mixed["fell_causes"][:episodes][fell])
 
     per_level = max(1, n // LEVELS)
     result["crossed_per_level"] = {"robots_per_level": per_level}

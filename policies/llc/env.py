@@ -110,6 +110,9 @@ class LLCEnv(VecEnv):
         self.positive_power = np.zeros(n)  # W, mean over the last policy step's substeps
         self.wheel_circulation = np.zeros(n)  # W, likewise (metrics.circulating_power)
         self.leg_power = np.zeros(n)  # W, likewise: positive power of the leg joints
+        # what ended each robot's last step if it fell (observe.robot_state's fall_causes),
+        # read by the bench before the reset has moved the robot away
+        self.fall_causes = {k: np.zeros(n, dtype=bool) for k in observe.FALL_CAUSES}
         # Evaluation overrides (bench/llc.py): fixed tiles, commands and headings, no pushes.
         self.fixed_tiles: tuple[np.ndarray, np.ndarray] | None = None
         self.fixed_commands: np.ndarray | None = None
@@ -156,6 +159,7 @@ class LLCEnv(VecEnv):
         reward, terms = self._rewards(state, tau_sq)
         self.success_sum += self._success(state)
         terminated = state["fallen"]
+        self.fall_causes = state["fall_causes"]
         time_out = (self.episode_length_buf.numpy() >= self.max_episode_length) | state[
             "out_of_bounds"]
         done = terminated | time_out

@@ -19,6 +19,7 @@ from sim.robot import constants as rc
 from sim.sensors import RobotIndex
 
 CONTACT_FORCE = 1.0  # N: a body with more external force than this is in contact
+FALL_CAUSES = ("base_contact", "flipped", "low")  # robot_state's fall_causes, in order
 Ground = Callable[[np.ndarray], np.ndarray]
 
 
@@ -62,12 +63,17 @@ def robot_state(qpos, qvel, cfrc_ext, rl: RobotLayout, ground: Ground) -> dict:
     other_force = np.linalg.norm(cfrc_ext[:, rl.other_bodies, 3:6], axis=2)
     base_force = np.linalg.norm(cfrc_ext[:, idx.base_body, 3:6], axis=1)
     height = qpos[:, a + 2] - ground(qpos[:, a:a + 2])
+    # the three ways to fall, kept apart so that a bench can tell tipping over from
+    # bottoming out on an edge
+    causes = {"base_contact": base_force > CONTACT_FORCE, "flipped": rot[:, 2, 2] < 0.3,
+              "low": height < 0.2}
     return {"rot": rot, "v": np.einsum("nji,nj->ni", rot, qvel[:, d:d + 3]),
             "omega": qvel[:, d + 3:d + 6].copy(), "gravity": -rot[:, 2, :],
             "height": height, "wheel_force": wheel_force,
             "wheel_contact": wheel_force > CONTACT_FORCE,
             "other_contact": other_force > CONTACT_FORCE,
-            "fallen": (base_force > CONTACT_FORCE) | (rot[:, 2, 2] < 0.3) | (height < 0.2),
+            "fall_causes": causes,
+            "fallen": causes["base_contact"] | causes["flipped"] | causes["low"],
             "yaw": np.arctan2(rot[:, 1, 0], rot[:, 0, 0])}
 
 

@@ -8,6 +8,7 @@ from bench.llc import (
     FLAT_START_LEVEL,
     _grid,
     _tracking,
+    falls_by_cause,
     falls_by_command_speed,
     falls_by_terrain,
     falls_by_tile_at_fall,
@@ -118,6 +119,15 @@ def test_falls_are_counted_per_band_of_commanded_speed():
     fell = np.array([False, False, False, False, True, True, True])
     assert falls_by_command_speed(commands, fell) == {
         "<1": [0, 2], "1-1.5": [0, 1], "1.5-2": [1, 2], ">=2": [2, 2]}
+
+
+def test_a_flip_is_a_flip_whatever_else_touched():
+    # (base_contact, flipped, low) per fall: a flip that also hit the base counts once, as a
+    # flip; base contact with the base low is bottoming out; low alone is the third kind
+    causes = np.array([[False, True, False], [True, True, True], [True, False, True],
+                       [True, False, False], [False, False, True], [False, True, True]])
+    assert falls_by_cause(causes) == {"flipped": 3, "base_contact": 2, "low": 1}
+    assert falls_by_cause(np.zeros((0, 3), bool)) == {"flipped": 0, "base_contact": 0, "low": 0}
 
 
 def test_falls_are_placed_on_the_tile_under_the_robot():

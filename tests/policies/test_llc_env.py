@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import torch
 
-from policies.llc import layout
+from policies.llc import layout, observe
 from policies.llc.config import LLCEnvConfig, RewardScales
 from policies.llc.curriculum import CurriculumConfig, TerrainCurriculum
 from policies.llc.env import LLCEnv, build_training_model, sample_commands
@@ -381,6 +381,37 @@ def test_fixed_headings_turn_the_same_robots(env):
     assert np.array_equal(env.commands, commands)
     env.evaluate(tiles, tiles, None, seed=[1, 2])  # and random headings come back
     assert env._state()["yaw"] != pytest.approx(yaws, abs=1e-3)
+
+
+def test_a_fall_keeps_its_cause_past_the_reset(env):
+    # standing robots; then robot 1 is rolled 80 deg onto its side (the base's z axis at
+    # cos 80 = 0.17 of vertical, under the 0.3 flip bound) at its standing height, and robot
+    # 2's base is put 0.15 m above flat ground (under the 0.2 bound)
+    env.evaluate(np.zeros(8, int), np.zeros(8, int), np.zeros((8, 3)), seed=0)
+    for _ in range(10):
+        env.step(torch.zeros(8, layout.NUM_ACTIONS))
+    a = env.index.base_qpos_adr
+    roll = np.radians(80.0)
+    env.qpos[1, a + 3:a + 7] = [np.cos(roll / 2), np.sin(roll / 2), 0.0, 0.0]
+    env.qpos[2, a + 2] = 0.15
+    _, _, done, _ = env.step(torch.zeros(8, layout.NUM_ACTIONS))
+    assert done.numpy().tolist() == [False, True, True] + [False] * 5
+    causes = env.fall_causes
+    assert np.flatnonzero(causes["flipped"]).tolist() == [1]
+    assert np.flatnonzero(causes["low"]).tolist() == [2]
+    # both were reset: the causes are of the step that ended them, not of where they are now
+    w, x, y, z = env.qpos[1, a + 3:a + 7]
+    assert env.qpos[2, a + 2] > 0.4 and 1 - 2 * (x * x + y * y) > 0.99  # upright again
+
+
+def test_a_force_on_the_base_is_a_base_contact(env):
+    # the same standing robots, with 5 N (over the 1 N contact bound) on robot 3's base only
+    env.evaluate(np.zeros(8, int), np.zeros(8, int), np.zeros((8, 3)), seed=0)
+    cfrc_ext = np.zeros((8, env.model.nbody, 6))
+    cfrc_ext[3, env.index.base_body, 5] = 5.0
+    state = observe.robot_state(env.qpos, env.qvel, cfrc_ext, env.rl, env.terrain.height)
+    assert np.flatnonzero(state["fall_causes"]["base_contact"]).tolist() == [3]
+    assert np.flatnonzero(state["fallen"]).tolist() == [3]
 
 
 def test_a_staggered_start_scores_episodes_by_their_own_steps(env):
