@@ -337,7 +337,8 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     result["crossed_per_level"] = {"robots_per_level": per_level}
     for section, (key, kind, duration, digits) in enumerate((
             ("max_step_up_m", "step_up", 6.0, 3), ("max_step_down_m", "step_down", 6.0, 3),
-            # the issue's max_slope_deg is the descent (since the first sitting); the climb too
+            # max_slope_deg is the descent, max_slope_up_deg the climb (until the twenty-seventh
+            # sitting the slope tiles' names were swapped, and so were these two figures)
             ("max_slope_deg", "slope_down", 8.0, 1), ("max_slope_up_deg", "slope_up", 8.0, 1),
             ("max_stair_riser_m", "stairs_up", 8.0, 3)), start=3):
         best, crossed = _max_crossed(env, policy, kind, duration, per_level, [seed, section])

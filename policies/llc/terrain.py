@@ -2,10 +2,16 @@
 
 Columns are terrain types, rows are difficulty levels 0..LEVELS-1; each tile is one terrain
 parameter setting, which the Minimal-Criterion filter (curriculum.py) keeps or discards.
-Types (difficulty parameter at level 0 -> level LEVELS-1):
-  flat; bumpy (amplitude 1 -> 14 cm, up to the wheel radius); slope_up / slope_down
-  (pyramids, 2 -> 25 deg); step_up / step_down (a 3 m pit or platform, 5 -> 40 cm);
-  stairs_up / stairs_down (0.3 m treads, 5 -> 20 cm risers).
+Types (difficulty parameter at level 0 -> level LEVELS-1), named after what a robot that
+leaves the tile centre meets:
+  flat; bumpy (amplitude 1 -> 14 cm, up to the wheel radius); slope_down / slope_up
+  (a pyramid to drive down, a ridge to climb out of a valley, 2 -> 25 deg); step_up /
+  step_down (a 3 m pit or platform, 5 -> 40 cm); stairs_up / stairs_down (0.3 m treads,
+  5 -> 20 cm risers).
+Every tile meets its neighbours within one of its own steps: the climbing tiles come back
+down to the ground before their edge (twenty-seventh sitting; before, the valley's rim and
+the top of the stairs up stood 0.4-1.6 m over the next tile, and robots that drove on fell
+off them).
 Heights are looked up in numpy (bilinear), so height scans need no ray casting. In MuJoCo,
 flat ground is a plane, steps and stairs are boxes, and only the bumpy and sloped columns are
 heightfields (hfield collisions cost ~3x more than boxes and planes); all heights are >= 0.
@@ -16,20 +22,24 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-TYPES = ("flat", "bumpy", "slope_up", "slope_down", "step_up", "step_down", "stairs_up",
+# the column order is what saved curricula index; until the twenty-seventh sitting columns 2
+# and 3 were named the other way round (slope_up for the pyramid the robot drives down)
+TYPES = ("flat", "bumpy", "slope_down", "slope_up", "step_up", "step_down", "stairs_up",
          "stairs_down")
 LEVELS = 10
 TILE = 8.0  # m
 BORDER = 8.0  # flat margin around the grid, m
 RESOLUTION = 0.1  # m per heightfield sample
-HFIELD_TYPES = ("bumpy", "slope_up", "slope_down")
+HFIELD_TYPES = ("bumpy", "slope_down", "slope_up")
 # ground where a lifted wheel is never needed (reward/unprompted_stepping, wheel_split):
 # bumps throw the wheels up, and on steep descents a leg lifted to brace may be the safe
 # gait (with the slopes counted, the sixteenth sitting's pair lost the 20 deg descent)
 ROLLABLE_TYPES = ("flat",)
 STEP_HALF = 1.5  # m, half size of the pit / platform of the step tiles
 TREAD = 0.3  # m
-STAIRS = 8  # steps per flight
+STAIRS = 8  # risers of the stairs down, from the top landing to the ground
+RIDGE_RUN = 1.3  # m of slope up to the ridge of slope_up, and as much back down to its edge
+STAIRS_UP = 5  # risers up to the top tread of stairs_up; then down as many to its edge
 
 
 def level_parameter(kind: str, level: int) -> float:
@@ -53,21 +63,23 @@ def _tile(kind: str, level: int, n: int, rng: np.random.Generator) -> np.ndarray
         bumps = np.kron(coarse, np.ones((8, 8)))[:n, :n]  # 40 cm cells
         return p * (bumps + 1) / 2
     grade = np.tan(np.radians(p))
-    if kind == "slope_up":  # a pyramid: the robot starts on its 2 m top, slopes all around
+    if kind == "slope_down":  # a pyramid: the robot starts on its peak, 3 m of slope all around
         return grade * np.clip(TILE / 2 - 1.0 - cheb, 0, None)
-    if kind == "slope_down":  # a valley: flat 2 m floor, slopes rising all around
-        return grade * np.clip(cheb - 1.0, 0, TILE / 2 - 1.0)
+    if kind == "slope_up":  # a valley: flat 2 m floor, climbs to a 0.4 m wide ridge, down
+        return grade * np.clip(np.minimum(np.minimum(cheb - 1.0, TILE / 2 - cheb), RIDGE_RUN),
+                               0, None)
     inside = cheb < STEP_HALF
     if kind == "step_up":  # start in a 3 m pit, step up out of it
         return np.where(inside, 0.0, p)
     if kind == "step_down":  # start on a 3 m platform, step down from it
         return np.where(inside, p, 0.0)
-    steps = np.minimum(np.floor(np.clip(cheb - 1.0, 0, None) / TREAD) + 1, STAIRS)
-    steps = np.where(cheb < 1.0, 0, steps)
-    if kind == "stairs_up":
-        return p * steps
-    if kind == "stairs_down":
-        return p * (STAIRS - steps)
+    if kind == "stairs_up":  # a 2 m landing, risers up to the top tread, down to the edge
+        up = np.floor((cheb - 1.0) / TREAD) + 1
+        down = np.floor((TILE / 2 - cheb) / TREAD)
+        return p * np.clip(np.minimum(up, down), 0, STAIRS_UP)
+    if kind == "stairs_down":  # a 2 m top landing, STAIRS risers down to the edge
+        steps = np.minimum(np.floor(np.clip(cheb - 1.0, 0, None) / TREAD) + 1, STAIRS)
+        return p * (STAIRS - np.where(cheb < 1.0, 0, steps))
     raise ValueError(kind)
 
 
@@ -75,16 +87,17 @@ def _tile_boxes(kind: str, level: int) -> list[tuple[float, float, float, float,
     """Boxes (x0, x1, y0, y1, top) relative to the tile centre that build a box-type tile."""
     p, h = level_parameter(kind, level), TILE / 2
 
-    def frame(inner: float, top: float) -> list:  # the square ring inner <= cheb <= h
-        return [(-h, h, inner, h, top), (-h, h, -h, -inner, top),
-                (inner, h, -inner, inner, top), (-h, -inner, -inner, inner, top)]
+    def frame(inner: float, top: float, outer: float = h) -> list:  # inner <= cheb <= outer
+        return [(-outer, outer, inner, outer, top), (-outer, outer, -outer, -inner, top),
+                (inner, outer, -inner, inner, top), (-outer, -inner, -inner, inner, top)]
 
     if kind == "step_up":
         return frame(STEP_HALF, p)
     if kind == "step_down":
         return [(-STEP_HALF, STEP_HALF, -STEP_HALF, STEP_HALF, p)]
-    if kind == "stairs_up":
-        return [b for k in range(1, STAIRS + 1) for b in frame(1.0 + (k - 1) * TREAD, k * p)]
+    if kind == "stairs_up":  # riser k stands where k risers are climbed and k are still to go
+        return [b for k in range(1, STAIRS_UP + 1)
+                for b in frame(1.0 + (k - 1) * TREAD, k * p, h - k * TREAD)]
     if kind == "stairs_down":
         half = [1.0 + (STAIRS - k) * TREAD if k < STAIRS else 1.0 for k in range(1, STAIRS + 1)]
         return [(-a, a, -a, a, k * p) for k, a in zip(range(1, STAIRS + 1), half, strict=True)]

@@ -11,7 +11,15 @@ from policies.llc import layout, observe
 from policies.llc.config import LLCEnvConfig, RewardScales
 from policies.llc.curriculum import CurriculumConfig, TerrainCurriculum
 from policies.llc.env import LLCEnv, build_training_model, sample_commands
-from policies.llc.terrain import LEVELS, TILE, TYPES, Terrain, level_parameter
+from policies.llc.terrain import (
+    BORDER,
+    LEVELS,
+    RESOLUTION,
+    TILE,
+    TYPES,
+    Terrain,
+    level_parameter,
+)
 from sim.robot import constants as rc
 
 
@@ -285,6 +293,46 @@ def test_tile_parameters_span_the_issue_ranges():
     center = t.tile_center(np.array([TYPES.index("step_down")]), np.array([LEVELS - 1]))[0]
     assert t.height(center) == pytest.approx(0.40)  # on the platform
     assert t.height(center + [2.5, 0]) == pytest.approx(0.0)  # past the 1.5 m edge
+
+
+def test_climbing_tiles_come_back_down_before_their_edge():
+    # profiles along +x from the tile centre, level 4 (stairs: 11.67 cm risers; slopes:
+    # 11.2 deg): the stairs climb 5 risers from the 2 m landing (treads 0.3 m from 1.0 m out)
+    # and go down as many to the edge; the valley climbs 1.3 m of slope to its ridge and as
+    # much back down
+    t = Terrain.generate(0)
+    riser, grade = level_parameter("stairs_up", 4), np.tan(np.radians(level_parameter(
+        "slope_up", 4)))
+    stairs = t.tile_center(np.array([TYPES.index("stairs_up")]), np.array([4]))[0]
+    along = np.array([0.55, 1.15, 2.35, 2.65, 3.85])
+    assert t.height(stairs + np.c_[along, 0 * along]) == pytest.approx(
+        [0.0, riser, 5 * riser, 4 * riser, 0.0], abs=1e-9)
+    valley = t.tile_center(np.array([TYPES.index("slope_up")]), np.array([4]))[0]
+    along = np.array([0.55, 2.05, 2.45, 3.45])
+    assert t.height(valley + np.c_[along, 0 * along]) == pytest.approx(
+        grade * np.array([0.0, 1.05, 1.3, 0.55]), abs=1e-9)
+    # and the pyramid is the one the robot drives down from its peak (3 m of slope to a 1 m
+    # skirt; the samples next to the centre lie 5 cm out); the names were swapped until the
+    # twenty-seventh sitting
+    top = t.tile_center(np.array([TYPES.index("slope_down")]), np.array([4]))[0]
+    assert t.height(top) == pytest.approx(2.95 * grade) and t.height(top + [3.5, 0]) == 0.0
+
+
+def test_no_tile_meets_its_neighbour_with_more_than_the_highest_step():
+    # before the twenty-seventh sitting the rim of the stairs up stood 8 risers (0.4-1.6 m)
+    # over the next tile: the largest jump between two 10 cm samples is now the 40 cm step
+    t = Terrain.generate(0)
+    jumps = max(np.abs(np.diff(t.heights, axis=0)).max(), np.abs(np.diff(t.heights, axis=1)).max())
+    assert jumps == pytest.approx(level_parameter("step_up", LEVELS - 1))
+    n, border = round(TILE / RESOLUTION), round(BORDER / RESOLUTION)
+    for ti, kind in enumerate(TYPES):
+        for level in range(LEVELS):
+            i0, j0 = border + ti * n, border + level * n
+            tile = t.heights[i0:i0 + n, j0:j0 + n]
+            rim = np.r_[tile[0], tile[-1], tile[:, 0], tile[:, -1]]
+            # a step_up pit is framed to its edge: the robot steps down its own height there
+            bound = level_parameter(kind, level) + 1e-9 if kind in ("step_up", "bumpy") else 0.03
+            assert rim.max() <= bound, (kind, level)
 
 
 def test_minimal_criterion_filter_keeps_the_learnable_band():
