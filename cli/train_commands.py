@@ -23,6 +23,9 @@ LearningEpochs = Annotated[int | None, typer.Option(
 LateralShare = Annotated[float | None, typer.Option(
     "--lateral-share", help="Share of sampled commands with a sideways component (default "
     "0.3; a run that goes on from a checkpoint keeps its share).")]
+FlatShare = Annotated[float | None, typer.Option(
+    "--flat-share", help="Share of the terrain resets drawn onto flat ground on top of the "
+    "terrain filter's own (default 0).")]
 
 
 def parse_scales(pairs: list[str]) -> dict[str, float]:
@@ -56,14 +59,27 @@ def given_settings(scales: dict[str, float], share: float | None) -> frozenset[s
     return frozenset(scales) | ({"lateral_probability"} if share is not None else set())
 
 
+def _checked_share(option: str, share: float) -> float:
+    if not 0.0 <= share <= 1.0:
+        raise ValueError(f"{option} {share}: expected a share from 0 to 1")
+    return share
+
+
 def with_lateral_share(cfg, share: float | None):
     """A copy of a train config whose commands have a sideways component this often."""
     if share is None:
         return cfg
-    if not 0.0 <= share <= 1.0:
-        raise ValueError(f"--lateral-share {share}: expected a share from 0 to 1")
     from policies.llc.train import with_overrides
-    return with_overrides(cfg, lateral_probability=share)
+    return with_overrides(cfg, lateral_probability=_checked_share("--lateral-share", share))
+
+
+def with_flat_share(cfg, share: float | None):
+    """A copy of a train config whose terrain resets go onto flat ground this much more."""
+    if share is None:
+        return cfg
+    from policies.llc.train import with_overrides
+    curriculum = replace(cfg.env.curriculum, flat_share=_checked_share("--flat-share", share))
+    return with_overrides(cfg, curriculum=curriculum)
 
 
 # rad of HFE at mid-swing; the knee bends twice that, and 0.8 already folds it by 1.6 rad
@@ -92,6 +108,7 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "--lateral-lift", help="Lift of the sideways trot's swing legs, rad of HFE "
                     "(default 0.25); a resumed or widened run keeps its checkpoint's.")] = None,
                 lateral_share: LateralShare = None,
+                flat_share: FlatShare = None,
                 as_json: JsonOption = False) -> None:
     """Privileged teacher MLP with PPO on the parameterized terrains."""
     from policies.checkpoints import CheckpointError
@@ -114,7 +131,7 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 raise ValueError(f"--lateral-lift {lateral_lift}: expected 0 to "
                                  f"{MAX_LATERAL_LIFT} rad of HFE")
             cfg = with_overrides(cfg, gait_lateral_lift=lateral_lift)
-        cfg = with_lateral_share(cfg, lateral_share)
+        cfg = with_flat_share(with_lateral_share(cfg, lateral_share), flat_share)
     except ValueError as err:
         fail(str(err))
     if iterations is not None:
@@ -144,6 +161,7 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "1e-3).")] = None,
                 learning_epochs: LearningEpochs = None,
                 lateral_share: LateralShare = None,
+                flat_share: FlatShare = None,
                 as_json: JsonOption = False) -> None:
     """GRU student distilled from the teacher with DAgger on noisy observations."""
     from policies.checkpoints import CheckpointError
@@ -151,7 +169,7 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
 
     cfg = with_overrides(StudentTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
     try:
-        cfg = with_lateral_share(cfg, lateral_share)
+        cfg = with_flat_share(with_lateral_share(cfg, lateral_share), flat_share)
     except ValueError as err:
         fail(str(err))
     changes = {}

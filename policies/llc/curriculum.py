@@ -37,6 +37,14 @@ class CurriculumConfig:
     # flat ground alone a teacher lost it as well (docs/llc.md, "Training"): the warm-up only
     # keeps the first, clumsiest iterations off the terrain tiles.
     flat_warmup_episodes: int = 5000
+    # Share of the resets, past the warm-up, drawn onto the flat column (its open levels,
+    # uniformly) on top of the filter's own. Flat ground is the only ground that charges the
+    # driving costs (unprompted_stepping, wheel_split, idle_leg_power), and the filter gave it
+    # 19 % of the resets: stages from the committed teacher drifted to split wheel targets and
+    # 35 W of leg power at 1.5 m/s within 30-100 iterations (COT 0.114 -> 0.149), although
+    # that cruise earned 5.08 training reward per step against the committed 5.76 (docs/llc.md,
+    # twenty-eighth sitting). Off by default: the committed pair trained without it.
+    flat_share: float = 0.0
 
 
 class TerrainCurriculum:
@@ -75,13 +83,22 @@ class TerrainCurriculum:
             w[:, 0] = open_[:, 0]
         return w
 
+    def probabilities(self) -> np.ndarray:
+        """(types, levels) probability of each tile for a reset: the filter's weights, with
+        exploration over the open tiles and, past the warm-up, `flat_share` on the flat column."""
+        w, open_, cfg = self.weights(), self.open_tiles(), self.cfg
+        p = (1 - cfg.exploration) * w / w.sum() + cfg.exploration * open_ / open_.sum()
+        if self.warming_up() or cfg.flat_share == 0.0:
+            return p
+        flat = np.zeros_like(p)
+        flat[0] = open_[0] / open_[0].sum()
+        return (1 - cfg.flat_share) * p + cfg.flat_share * flat
+
     def sample(self, n: int) -> tuple[np.ndarray, np.ndarray]:
         """(types, levels) for n resets."""
-        w = self.weights()
-        open_ = self.open_tiles()
-        p = (1 - self.cfg.exploration) * w / w.sum() + self.cfg.exploration * open_ / open_.sum()
-        flat = self.rng.choice(p.size, size=n, p=p.ravel())
-        return np.unravel_index(flat, p.shape)
+        p = self.probabilities()
+        tiles = self.rng.choice(p.size, size=n, p=p.ravel())
+        return np.unravel_index(tiles, p.shape)
 
     def update(self, types: np.ndarray, levels: np.ndarray, scores: np.ndarray) -> None:
         """Fold finished episodes' mean success scores into their tiles' estimates."""

@@ -25,6 +25,7 @@ def test_reward_scales_and_widths_parse():
     (["--hidden-dims", "256,x"], "--hidden-dims '256,x': expected layer widths"),
     (["--lateral-lift", "1.2"], "--lateral-lift 1.2: expected 0 to 0.8 rad of HFE"),
     (["--lateral-share", "1.5"], "--lateral-share 1.5: expected a share from 0 to 1"),
+    (["--flat-share", "-0.2"], "--flat-share -0.2: expected a share from 0 to 1"),
 ])
 def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     result = CliRunner().invoke(app, ["train", "llc-teacher", "--run-dir", str(tmp_path / "run"),
@@ -44,6 +45,18 @@ def test_lateral_share_reaches_the_config_of_teacher_and_student():
         assert with_lateral_share(cfg, None) is cfg
     with pytest.raises(ValueError, match="--lateral-share -0.1: expected a share from 0 to 1"):
         with_lateral_share(TeacherTrainConfig(), -0.1)
+
+
+def test_flat_share_reaches_the_curriculum_of_teacher_and_student():
+    from cli.train_commands import with_flat_share
+    from policies.llc.train import StudentTrainConfig, TeacherTrainConfig
+
+    for cfg in (TeacherTrainConfig(), StudentTrainConfig()):
+        assert cfg.env.curriculum.flat_share == 0.0
+        shared = with_flat_share(cfg, 0.2)
+        assert shared.env.curriculum.flat_share == 0.2
+        assert shared.env.curriculum.too_hard_weight == cfg.env.curriculum.too_hard_weight
+        assert with_flat_share(cfg, None) is cfg
 
 
 def test_the_settings_a_command_line_gives_are_the_ones_a_resumed_run_does_not_keep():

@@ -371,6 +371,27 @@ def test_a_too_hard_tile_is_played_and_its_level_above_opens_once_it_is_learnt()
     assert cur.weights()[1, 1] == pytest.approx(0.3952) and cur.weights()[1, 2] == 1.0
 
 
+def test_the_flat_share_is_added_to_the_flat_column_after_the_warm_up():
+    """Weights 0.1 + 0.5 + 1.0 (flat, level 2 unseen but open) and 0.5 + 0.1 (stairs), no
+    exploration: the filter alone gives flat 1.6 / 2.2. With a share of 0.25, each of the three
+    open flat levels gets 0.25 / 3 on top of 0.75 x its own, and stairs 0.75 x 0.6 / 2.2."""
+    cfg = CurriculumConfig(t_low=0.25, t_high=0.8, exploration=0.0, flat_warmup_episodes=0,
+                           flat_share=0.25)
+    cur = TerrainCurriculum(2, 3, cfg, seed=4)
+    cur.load_state({"success": [[0.9, 0.5, -1], [0.5, 0.2, -1]], "episodes": 0})
+    p = cur.probabilities()
+    third = 0.25 / 3
+    assert p == pytest.approx(np.array([[0.75 * 0.1 / 2.2 + third, 0.75 * 0.5 / 2.2 + third,
+                                         0.75 * 1.0 / 2.2 + third],
+                                        [0.75 * 0.5 / 2.2, 0.75 * 0.1 / 2.2, 0.0]]))
+    assert p[0].sum() == pytest.approx(0.25 + 0.75 * 1.6 / 2.2)  # 0.795
+    types, _ = cur.sample(20000)
+    assert (types == 0).mean() == pytest.approx(0.795, abs=0.01)
+    # during the warm-up only flat level 0 is open, whatever the share
+    warm = TerrainCurriculum(2, 3, replace(cfg, flat_warmup_episodes=10))
+    assert warm.probabilities()[0, 0] == 1.0
+
+
 def test_curriculum_state_round_trip_keeps_unseen_tiles_unseen():
     cur = TerrainCurriculum(2, 3, CurriculumConfig(exploration=0.0, flat_warmup_episodes=0))
     cur.update(np.array([0]), np.array([0]), np.array([0.7]))
