@@ -44,7 +44,7 @@ FLAT_START_LEVEL = 2  # flat-ground rollouts start at y = 20 m, 60 m below the c
 FLAT_COLUMN_END = TILE  # x (m): the flat column (TYPES[0]) ends, the bumpy one begins
 
 
-def _grid() -> np.ndarray:
+def command_grid() -> np.ndarray:
     vx, vy, wz = (-1.0, 0.0, 1.0, 2.0, 2.5), (-0.6, 0.0, 0.6), (-1.0, 0.0, 1.0)
     return np.array([(a, b, c) for a in vx for b in vy for c in wz])
 
@@ -129,7 +129,7 @@ def followed_mean(x: np.ndarray, keep: np.ndarray) -> np.ndarray:
     return np.where(count > 0, total / np.maximum(count, 1), np.nan)
 
 
-def _tracking(log: dict, commands: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def tracking_errors(log: dict, commands: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per-robot mean |v_xy - cmd| and |omega_z - cmd| after the first second (5 Hz LPF),
     over the samples followed (all of them in a log without `followed`)."""
     v = metrics.lowpass(log["v"], 1 / rc.LLC_DT)
@@ -262,14 +262,14 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     env = LLCEnv(LLCEnvConfig(num_envs=n, terrain_seed=HELD_OUT_TERRAIN_SEED, seed=seed,
                               resample_probability=0.0, physics_dt=rc.PHYSICS_DT,
                               gait_lateral_lift=policy.lateral_lift))
-    grid = _grid()
+    grid = command_grid()
     commands = np.resize(grid, (n, 3))
     # every flat-ground rollout runs on the flat column, headed to stay on it
     flat, flat_level = np.zeros(n, int), np.full(n, FLAT_START_LEVEL)
     seconds = 5.0 if quick else 10.0
     log = rollout(env, policy, seconds, flat, flat_level, commands, [seed, 0],
                   flat_headings(commands), flat_only=True)
-    lin, yaw = _tracking(log, commands)
+    lin, yaw = tracking_errors(log, commands)
     in_grid = np.arange(n) < len(grid)
     pos, neg = in_grid & (commands[:, 2] > 0), in_grid & (commands[:, 2] < 0)
     straight = in_grid & (commands[:, 1] == 0) & (commands[:, 2] == 0)
@@ -348,7 +348,7 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     if teacher is not None:
         tlog = rollout(env, teacher, seconds, flat, flat_level, commands, [seed, 0],
                        flat_headings(commands), flat_only=True)  # the same robots
-        tlin, _ = _tracking(tlog, commands)
+        tlin, _ = tracking_errors(tlog, commands)
         result["teacher_flat_tracking_error_mps"] = _figure(np.nanmean(tlin[in_grid]), 3)
         result["student_teacher_gap"] = _figure(
             np.nanmean(lin[in_grid]) - np.nanmean(tlin[in_grid]), 3)

@@ -58,3 +58,23 @@ def bench_llc(quick: QuickOption = False, as_json: JsonOption = False,
         emit(run_llc_bench(controller, quick=quick, seed=seed, folder=checkpoints), as_json)
     except CheckpointError as err:
         fail(str(err))
+
+
+@bench_app.command("llc-run")
+def bench_llc_run(run_dir: Path = typer.Argument(..., help="Folder of a teacher or student "
+                                                 "training run (its model_N.pt)."),
+                  like: Path = typer.Option(..., "--like", help="An exported checkpoint of "
+                                            "the run (its --out): architecture and gait prior."),
+                  every: int = typer.Option(1, help="Probe every K-th saved checkpoint (and "
+                                            "the last)."),
+                  seed: int = typer.Option(11, help="Seed of the probe's robots (not a "
+                                           "seed of `bench llc`'s figures)."),
+                  as_json: JsonOption = False) -> None:
+    """A run's saved checkpoints side by side: flat tracking, yaw, cruise COT, leg power."""
+    from bench.llc_run import run_llc_run_bench
+    from policies.checkpoints import CheckpointError
+
+    try:
+        emit(run_llc_run_bench(run_dir, like, every=every, seed=seed), as_json)
+    except (CheckpointError, ValueError) as err:
+        fail(str(err))

@@ -109,6 +109,9 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "(default 0.25); a resumed or widened run keeps its checkpoint's.")] = None,
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
+                desired_kl: Annotated[float | None, typer.Option(
+                    "--desired-kl", help="KL target of PPO's adaptive learning rate "
+                    "(default 0.01, the paper's).")] = None,
                 as_json: JsonOption = False) -> None:
     """Privileged teacher MLP with PPO on the parameterized terrains."""
     from policies.checkpoints import CheckpointError
@@ -138,6 +141,10 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         changes["iterations"] = iterations
     if learning_epochs is not None:
         changes["num_learning_epochs"] = learning_epochs
+    if desired_kl is not None:
+        if desired_kl <= 0.0:
+            fail(f"--desired-kl {desired_kl}: expected a positive KL target")
+        changes["desired_kl"] = desired_kl
     cfg = replace(cfg, **changes)
     try:
         summary = train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh,

@@ -6,8 +6,7 @@ import pytest
 from bench.llc import (
     FLAT_COLUMN_END,
     FLAT_START_LEVEL,
-    _grid,
-    _tracking,
+    command_grid,
     falls_by_cause,
     falls_by_command_speed,
     falls_by_terrain,
@@ -16,6 +15,7 @@ from bench.llc import (
     followed_mean,
     highest_level_crossed,
     monotone_success,
+    tracking_errors,
     wheel_friction_cot,
     wilson_interval,
 )
@@ -24,7 +24,7 @@ from sim.robot import constants as rc
 
 
 def test_grid_spans_the_issue_ranges_with_both_turning_directions():
-    grid = _grid()
+    grid = command_grid()
     assert len(grid) == 45
     assert grid[:, 0].min() == -1.0 and grid[:, 0].max() == 2.5
     assert set(grid[:, 1]) == {-0.6, 0.0, 0.6} and set(grid[:, 2]) == {-1.0, 0.0, 1.0}
@@ -38,7 +38,8 @@ def test_tracking_errors_of_constant_velocities():
     omega = np.zeros((steps, 2, 3))
     v[:, 0, 0], omega[:, 0, 2] = 1.2, 0.5
     v[:, 1, 1] = 0.3
-    lin, yaw = _tracking({"v": v, "omega": omega}, np.array([[1.0, 0.0, 1.0], [0.0, 0.6, 0.0]]))
+    commands = np.array([[1.0, 0.0, 1.0], [0.0, 0.6, 0.0]])
+    lin, yaw = tracking_errors({"v": v, "omega": omega}, commands)
     assert lin == pytest.approx([0.2, 0.3])
     assert yaw == pytest.approx([0.5, 0.0])
 
@@ -53,11 +54,11 @@ def test_tracking_is_taken_over_the_followed_samples_only():
     followed[:int(2.0 / rc.LLC_DT) - 10, 0] = True  # the 5 Hz filter smears the fall's edge
     followed[:int(0.5 / rc.LLC_DT), 1] = True
     commands = np.array([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
-    lin, yaw = _tracking({"v": v, "omega": omega, "followed": followed}, commands)
+    lin, yaw = tracking_errors({"v": v, "omega": omega, "followed": followed}, commands)
     assert lin[0] == pytest.approx(0.0, abs=0.01) and yaw[0] == 0.0
     assert np.isnan(lin[1]) and np.isnan(yaw[1])
     # the same log taken whole counts the second after the fall: error 1 m/s there
-    lin, _ = _tracking({"v": v, "omega": omega}, commands)
+    lin, _ = tracking_errors({"v": v, "omega": omega}, commands)
     assert lin[0] == pytest.approx(0.5, abs=0.01)
 
 
@@ -68,7 +69,7 @@ def test_followed_mean_by_hand():
     assert mean[0] == 2.0 and np.isnan(mean[1])
 
 
-@pytest.mark.parametrize("command", _grid().tolist() + [[1.5, 0.0, 0.0]])
+@pytest.mark.parametrize("command", command_grid().tolist() + [[1.5, 0.0, 0.0]])
 def test_flat_headings_keep_each_ideal_path_on_the_flat_column(command):
     # the flat column is x 0..8 m, the border x < 0 is flat to -8 m (robots leaving the
     # terrain's inner half, x < -4 m, are followed no further); the bumpy column is x > 8 m

@@ -26,6 +26,7 @@ def test_reward_scales_and_widths_parse():
     (["--lateral-lift", "1.2"], "--lateral-lift 1.2: expected 0 to 0.8 rad of HFE"),
     (["--lateral-share", "1.5"], "--lateral-share 1.5: expected a share from 0 to 1"),
     (["--flat-share", "-0.2"], "--flat-share -0.2: expected a share from 0 to 1"),
+    (["--desired-kl", "0"], "--desired-kl 0.0: expected a positive KL target"),
 ])
 def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     result = CliRunner().invoke(app, ["train", "llc-teacher", "--run-dir", str(tmp_path / "run"),

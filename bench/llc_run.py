@@ -1,0 +1,102 @@
+"""`citynav bench llc-run RUN_DIR --like CHECKPOINT`: a training run's saved checkpoints side by
+side on a short flat-ground probe, to see how a stage moves and to pick a checkpoint from it.
+
+A stage's policies differ more from one saved checkpoint to the next than the stage moves
+overall: in the twenty-eighth sitting's stage the flat tracking of checkpoints ten iterations
+apart read 0.101, 0.144, 0.116 m/s (docs/llc.md). The last checkpoint of a run is one draw of
+that noise, so the probe runs every `every`-th one (rsl-rl's `model_N.pt` in the run folder,
+teacher or student) through the bench's flat grid and its 1.5 m/s cruise, 6 s each, at the
+twin's 400 Hz. The robots come from `seed` (11 by default): not the bench's seeds, so that a
+checkpoint picked here is then measured by `bench llc` on robots it was not picked on.
+`like` is an exported checkpoint of the run (its --out): it gives the architecture and the
+gait prior.
+"""
+
+import re
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from bench.llc import FLAT_START_LEVEL, command_grid, flat_headings, rollout, tracking_errors
+from policies.checkpoints import CheckpointError
+from policies.llc.config import LLCEnvConfig
+from policies.llc.env import LLCEnv
+from policies.llc.policy import LLCPolicy
+from sim import metrics
+from sim.robot import constants as rc
+
+PROBE_SECONDS = 6.0
+CRUISE_COMMAND = (1.5, 0.0, 0.0)
+# rsl-rl's runner state: the policy's weights under the teacher's or the student's key
+POLICY_KEYS = {"teacher": "actor_state_dict", "student": "student_state_dict"}
+_MODEL_FILE = re.compile(r"model_(\d+)\.pt")
+
+
+def run_checkpoints(run_dir: Path, every: int = 1) -> list[tuple[int, Path]]:
+    """(iteration, path) of every `every`-th model_N.pt of a run folder by iteration, the last
+    one always included."""
+    if every < 1:
+        raise ValueError(f"every {every}: expected 1 or more")
+    found = sorted((int(m.group(1)), p) for p in Path(run_dir).glob("model_*.pt")
+                   if (m := _MODEL_FILE.fullmatch(p.name)))
+    if not found:
+        raise CheckpointError(f"{run_dir}: no model_N.pt checkpoints (not a training run folder)")
+    picked = found[::every]
+    return picked if picked[-1] == found[-1] else [*picked, found[-1]]
+
+
+def policy_weights(path: Path, group: str) -> dict:
+    """The policy's state dict from a runner state of a teacher or student run."""
+    state = torch.load(path, map_location="cpu", weights_only=True)
+    key = POLICY_KEYS[group]
+    if key not in state:
+        raise CheckpointError(f"{path}: no {key} (not a {group} run, or not a runner state)")
+    return state[key]
+
+
+def probe(env: LLCEnv, policy: LLCPolicy, seed: int, seconds: float = PROBE_SECONDS) -> dict:
+    """Flat-grid tracking and cruise figures of one policy, as `bench llc` takes them."""
+    grid = np.resize(command_grid(), (env.num_envs, 3))
+    flat, level = np.zeros(env.num_envs, int), np.full(env.num_envs, FLAT_START_LEVEL)
+    log = rollout(env, policy, seconds, flat, level, grid, [seed, 0],
+                  flat_headings(grid), flat_only=True)
+    lin, yaw = tracking_errors(log, grid)
+    cruise_commands = np.tile(CRUISE_COMMAND, (env.num_envs, 1))
+    cruise = rollout(env, policy, seconds, flat, level, cruise_commands, [seed, 1],
+                     flat_headings(cruise_commands), flat_only=True)
+    speed = np.linalg.norm(metrics.lowpass(cruise["v"], 1 / rc.LLC_DT)[..., :2], axis=2)
+    keep = cruise["followed"].copy()
+    keep[:int(1.0 / rc.LLC_DT)] = False
+    keep &= speed > metrics.MIN_SPEED
+    cot = cruise["power"] / (env.index.mass * metrics.GRAVITY * np.maximum(speed, 1e-9))
+
+    def mean(x, digits):
+        return round(float(x[keep].mean()), digits) if keep.any() else None
+
+    turning = grid[:, 2] != 0
+    return {"flat_tracking_error_mps": round(float(np.nanmean(lin)), 3),
+            "yaw_tracking_error_radps": round(float(np.nanmean(yaw[turning])), 3),
+            "cot_flat_1p5mps": mean(cot, 4), "mean_speed_flat_1p5mps": mean(speed, 3),
+            "leg_power_w": mean(cruise["legs"], 1),
+            "wheel_power_circulation_w": mean(cruise["circulation"], 1)}
+
+
+def run_llc_run_bench(run_dir: Path, like: Path, every: int = 1, seed: int = 11,
+                      seconds: float = PROBE_SECONDS) -> dict:
+    torch.set_num_threads(1)
+    checkpoints = run_checkpoints(run_dir, every)
+    policy = LLCPolicy(Path(like), len(command_grid()))  # a bad `like` fails before any rollout
+    env = LLCEnv(LLCEnvConfig(num_envs=policy.num_robots, seed=seed, resample_probability=0.0,
+                              physics_dt=rc.PHYSICS_DT, gait_lateral_lift=policy.lateral_lift))
+    rows = []
+    for iteration, path in checkpoints:
+        weights = policy_weights(path, policy.group)
+        try:
+            policy.model.load_state_dict(weights)
+        except RuntimeError as err:
+            raise CheckpointError(f"{path}: weights do not fit {like}: {err}") from err
+        policy.reset()
+        rows.append({"iteration": iteration, **probe(env, policy, seed, seconds)})
+    return {"run_dir": str(run_dir), "like": str(like), "seed": seed,
+            "probe_seconds": seconds, "checkpoints": rows}
