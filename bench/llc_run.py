@@ -1,8 +1,8 @@
 """`citynav bench llc-run RUN_DIR --like CHECKPOINT`: a training run's saved checkpoints side by
 side on a short flat-ground probe, to see how a stage moves and to pick a checkpoint from it.
 
-A stage's policies differ more from one saved checkpoint to the next than the stage moves
-overall: in the twenty-eighth sitting's stage the flat tracking of checkpoints ten iterations
+A stage's policies differ from one saved checkpoint to the next by as much as a stage moves
+them: in the twenty-eighth sitting's stage the flat tracking of checkpoints twenty iterations
 apart read 0.101, 0.144, 0.116 m/s (docs/llc.md). The last checkpoint of a run is one draw of
 that noise, so the probe runs every `every`-th one (rsl-rl's `model_N.pt` in the run folder,
 teacher or student) through the bench's flat grid and its 1.5 m/s cruise, 6 s each, at the
@@ -48,9 +48,12 @@ def run_checkpoints(run_dir: Path, every: int = 1) -> list[tuple[int, Path]]:
 
 def policy_weights(path: Path, group: str) -> dict:
     """The policy's state dict from a runner state of a teacher or student run."""
-    state = torch.load(path, map_location="cpu", weights_only=True)
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as err:  # as load_checkpoint: torch raises many kinds on a bad file
+        raise CheckpointError(f"{path}: not a readable runner state: {err}") from err
     key = POLICY_KEYS[group]
-    if key not in state:
+    if not isinstance(state, dict) or key not in state:
         raise CheckpointError(f"{path}: no {key} (not a {group} run, or not a runner state)")
     return state[key]
 

@@ -53,3 +53,6 @@ def test_a_student_run_probed_like_a_teacher_is_refused_with_a_message(tmp_path)
     result = CliRunner().invoke(app, ["bench", "llc-run", str(tmp_path), "--like", str(TEACHER)])
     assert result.exit_code != 0 and result.stdout == ""
     assert "model_12.pt: no actor_state_dict (not a teacher run" in result.stderr
+    (tmp_path / "model_12.pt").write_bytes(b"truncated")
+    result = CliRunner().invoke(app, ["bench", "llc-run", str(tmp_path), "--like", str(TEACHER)])
+    assert result.exit_code != 0 and "model_12.pt: not a readable runner state" in result.stderr
