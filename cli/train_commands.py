@@ -25,7 +25,7 @@ LateralShare = Annotated[float | None, typer.Option(
     "0.3; a run that goes on from a checkpoint keeps its share).")]
 FlatShare = Annotated[float | None, typer.Option(
     "--flat-share", help="Share of the terrain resets drawn onto flat ground on top of the "
-    "terrain filter's own (default 0).")]
+    "terrain filter's own (default 0; a resumed run does not keep it: give it again).")]
 
 
 def parse_scales(pairs: list[str]) -> dict[str, float]:

@@ -43,7 +43,8 @@ class CurriculumConfig:
     # 19 % of the resets: stages from the committed teacher drifted to split wheel targets and
     # 35 W of leg power at 1.5 m/s within 30-100 iterations (COT 0.114 -> 0.149), although
     # that cruise earned 5.08 training reward per step against the committed 5.76 (docs/llc.md,
-    # twenty-eighth sitting). Off by default: the committed pair trained without it.
+    # twenty-eighth sitting). Off by default: the committed pair trained without it, and the
+    # two stages with 0.25 held the leg power but drove 1.56-1.65 m/s for 1.5.
     flat_share: float = 0.0
 
 
