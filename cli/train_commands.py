@@ -112,6 +112,10 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 desired_kl: Annotated[float | None, typer.Option(
                     "--desired-kl", help="KL target of PPO's adaptive learning rate "
                     "(default 0.01, the paper's).")] = None,
+                std_scale: Annotated[float | None, typer.Option(
+                    "--std-scale", help="With --new-stage-from: start the stage with its "
+                    "source's action std times this (0 to 1; default 1). PPO improves the "
+                    "policy with that exploration noise on.")] = None,
                 as_json: JsonOption = False) -> None:
     """Privileged teacher MLP with PPO on the parameterized terrains."""
     from policies.checkpoints import CheckpointError
@@ -145,6 +149,12 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         if desired_kl <= 0.0:
             fail(f"--desired-kl {desired_kl}: expected a positive KL target")
         changes["desired_kl"] = desired_kl
+    if std_scale is not None:
+        if new_stage_from is None:
+            fail("--std-scale: only a new stage (--new-stage-from) rescales its action std")
+        if not 0.0 < std_scale <= 1.0:
+            fail(f"--std-scale {std_scale}: expected a factor above 0, at most 1")
+        changes["stage_std_scale"] = std_scale
     cfg = replace(cfg, **changes)
     try:
         summary = train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh,

@@ -52,6 +52,13 @@ class TeacherTrainConfig:
     clip_param: float = 0.2
     entropy_coef: float = 0.001
     desired_kl: float = 0.01
+    # A new stage's exploration noise as a share of its source's action std (1: unchanged).
+    # PPO improves the policy with that noise on: at the committed teacher's std (0.17-0.22
+    # of a leg action, 0.3 of a wheel action) a 1.5 m/s flat cruise earns 2.97 a step against
+    # 5.75 without the noise, and a mean that drives 10 % too fast earns more with it (3.05)
+    # though less without (5.52). At half the std the committed mean is the better (4.91
+    # against 4.81). Twenty-ninth sitting, docs/llc.md.
+    stage_std_scale: float = 1.0
     # Left-right mirrored copies of every mini-batch (policies/llc/symmetry.py), since the
     # sixth sitting: the teachers so far turned one way better than the other (0.73 / 0.70
     # rad/s yaw error for +1 / -1) and never learned to step sideways either way.
@@ -313,6 +320,14 @@ def start_at_prior(actor: torch.nn.Module) -> None:
         last.bias.zero_()
 
 
+def scale_action_std(actor: torch.nn.Module, factor: float) -> None:
+    """Multiply the Gaussian action std of an rsl-rl actor (its scalar std parameters)."""
+    if factor == 1.0:
+        return
+    with torch.no_grad():
+        actor.distribution.std_param.mul_(factor)
+
+
 def widened_seed(source: Path, run_dir: Path) -> Path:
     """The training state beside the teacher checkpoint `source`, widened to the code's
     teacher layout (policies/llc/widen.py; the same state where the layout is the same) and
@@ -387,6 +402,9 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
         start_at_prior(runner.alg.get_policy())
     arch = teacher_architecture(cfg)
 
+    def rescale(r):
+        scale_action_std(r.alg.get_policy(), cfg.stage_std_scale)
+
     def export(r, progress):
         save_checkpoint(out, r.alg.get_policy().state_dict(), arch,
                         layout.layout_signature(cfg.env.gait_lateral_lift),
@@ -394,7 +412,9 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
                          "config": asdict(cfg), "curriculum": env.curriculum_state(),
                          **progress, **({"earlier_stages": stages} if stages else {})})
 
+    # only on loading the new stage's seed: a later resume of its run keeps the scaled std
     return _train(runner, cfg, run_dir, out, export, resume, seed,
+                  after_resume=rescale if seed is not None and new_stage_from else None,
                   seed_starts_a_stage=new_stage_from is not None)
 
 

@@ -146,5 +146,20 @@ def test_a_new_stage_goes_on_from_a_teacher_with_its_own_budget_and_lift(tmp_pat
     assert meta["earlier_stages"][0]["lateral_lift"] == 0.25
     assert meta["earlier_stages"][0]["sittings"] == first["sittings"]
     assert layout.lateral_lift_of(meta["layout"]) == 0.5
+
+    # a stage that halves the source's action std; a resume of its run does not halve it again
+    def std(checkpoint):
+        return torch.load(checkpoint, weights_only=True)["state_dict"]["distribution.std_param"]
+
+    halved = tmp_path / "stage2b" / "llc_teacher.pt"
+    train_teacher(replace(spent, iterations=3, stage_std_scale=0.5), tmp_path / "stage2b_run",
+                  halved, new_stage_from=source)
+    # one PPO iteration moves each std by at most 20 Adam steps of 1e-3
+    assert torch.allclose(std(halved), 0.5 * std(source), atol=0.025)
+    first_std = std(halved)
+    train_teacher(replace(spent, iterations=4, stage_std_scale=0.5), tmp_path / "stage2b_run",
+                  halved, new_stage_from=source)
+    assert torch.allclose(std(halved), first_std, atol=0.025)
+    assert (std(source) - first_std).min() > 0.1
     with pytest.raises(ValueError, match="widen_from or new_stage_from"):
         train_teacher(cfg, tmp_path / "r", out, widen_from=source, new_stage_from=source)
