@@ -75,6 +75,7 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
     start = env.qpos[:, a:a + 2].copy()
     v, omega, contact = np.zeros((steps, n, 3)), np.zeros((steps, n, 3)), np.zeros((steps, n, 4))
     power, circulation, legs = np.zeros((steps, n)), np.zeros((steps, n)), np.zeros((steps, n))
+    reward = np.zeros((steps, n))  # the training reward, at the env's scales
     followed = np.zeros((steps, n), dtype=bool)
     fell_at = np.full(n, steps)
     left = np.zeros(n, dtype=bool)  # left the terrain: followed no further
@@ -85,8 +86,8 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
     for k in range(steps):
         before = env.qpos[:, a:a + 2].copy()
         actions = policy.act(obs[policy.group].numpy())
-        obs, _, done, extras = env.step(torch.as_tensor(actions, dtype=torch.float32))
-        done = done.numpy()
+        obs, rew, done, extras = env.step(torch.as_tensor(actions, dtype=torch.float32))
+        done, reward[k] = done.numpy(), rew.numpy()
         s = env._state()
         v[k], omega[k], power[k] = s["v"], s["omega"], env.positive_power
         circulation[k], legs[k] = env.wheel_circulation, env.leg_power
@@ -104,7 +105,7 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
             travelled[on] = np.linalg.norm(env.qpos[on, a:a + 2] - start[on], axis=1)
         followed[k] = alive & ~done & ~left  # a robot done at step k was already reset
     return {"v": v, "omega": omega, "power": power, "circulation": circulation, "legs": legs,
-            "contact": contact, "fell_at": fell_at, "fell_xy": fell_xy,
+            "reward": reward, "contact": contact, "fell_at": fell_at, "fell_xy": fell_xy,
             "fell_causes": fell_causes, "travelled": travelled,
             "steps": steps, "followed": followed, "wheel_friction": wheel_friction,
             "commands": first_commands}

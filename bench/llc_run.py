@@ -8,11 +8,20 @@ that noise, so the probe runs every `every`-th one (rsl-rl's `model_N.pt` in the
 teacher or student) through the bench's flat grid and its 1.5 m/s cruise, 6 s each, at the
 twin's 400 Hz. The robots come from `seed` (11 by default): not the bench's seeds, so that a
 checkpoint picked here is then measured by `bench llc` on robots it was not picked on.
-`like` is an exported checkpoint of the run (its --out): it gives the architecture and the
-gait prior.
+`like` is an exported checkpoint of the run (its --out): it gives the architecture, the
+gait prior and the reward scales of `cruise_reward_per_step`, the training reward a step of
+the cruise.
+
+PPO improves a policy with its exploration noise on, so `noise` (F) probes the policies with
+their actions drawn around the mean with F times each checkpoint's own action std, as in
+training at F = 1. The twenty-ninth sitting found the stages' speed drift that way: at the
+committed teacher's std, a mean that overshoots 1.5 m/s by 10 % earns more a step of the
+cruise than the committed mean, and less without the noise (docs/llc.md).
 """
 
+import json
 import re
+from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +29,7 @@ import torch
 
 from bench.llc import FLAT_START_LEVEL, command_grid, flat_headings, rollout, tracking_errors
 from policies.checkpoints import CheckpointError
-from policies.llc.config import LLCEnvConfig
+from policies.llc.config import LLCEnvConfig, RewardScales
 from policies.llc.env import LLCEnv
 from policies.llc.policy import LLCPolicy
 from sim import metrics
@@ -58,6 +67,39 @@ def policy_weights(path: Path, group: str) -> dict:
     return state[key]
 
 
+class NoisyPolicy:
+    """A policy whose actions are drawn around its mean with a Gaussian of std `std` (16,),
+    as PPO's rollouts draw them."""
+
+    def __init__(self, policy: LLCPolicy, std: np.ndarray, seed: int):
+        self.policy, self.std = policy, np.asarray(std, dtype=float)
+        self.group, self.num_robots = policy.group, policy.num_robots
+        self.rng = np.random.default_rng(seed)
+
+    def reset(self) -> None:
+        self.policy.reset()
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        mean = self.policy.act(obs)
+        return mean + self.std * self.rng.standard_normal(mean.shape)
+
+
+def run_reward_scales(like: Path) -> RewardScales:
+    """The reward scales a run trained with, from the metadata of its exported checkpoint."""
+    meta = Path(like).with_suffix(".json")
+    config = json.loads(meta.read_text()).get("config", {}) if meta.is_file() else {}
+    known = {f.name for f in fields(RewardScales)}
+    return RewardScales(**{k: v for k, v in config.get("env", {}).get("rewards", {}).items()
+                           if k in known})
+
+
+def probe_env(policy: LLCPolicy, like: Path, seed: int) -> LLCEnv:
+    """The probe's robots: at the twin's physics rate, on the run's reward scales."""
+    return LLCEnv(LLCEnvConfig(num_envs=policy.num_robots, seed=seed, resample_probability=0.0,
+                               physics_dt=rc.PHYSICS_DT, gait_lateral_lift=policy.lateral_lift,
+                               rewards=run_reward_scales(like)))
+
+
 def probe(env: LLCEnv, policy: LLCPolicy, seed: int, seconds: float = PROBE_SECONDS) -> dict:
     """Flat-grid tracking and cruise figures of one policy, as `bench llc` takes them."""
     grid = np.resize(command_grid(), (env.num_envs, 3))
@@ -82,16 +124,18 @@ def probe(env: LLCEnv, policy: LLCPolicy, seed: int, seconds: float = PROBE_SECO
             "yaw_tracking_error_radps": round(float(np.nanmean(yaw[turning])), 3),
             "cot_flat_1p5mps": mean(cot, 4), "mean_speed_flat_1p5mps": mean(speed, 3),
             "leg_power_w": mean(cruise["legs"], 1),
+            "cruise_reward_per_step": mean(cruise["reward"], 3),
             "wheel_power_circulation_w": mean(cruise["circulation"], 1)}
 
 
 def run_llc_run_bench(run_dir: Path, like: Path, every: int = 1, seed: int = 11,
-                      seconds: float = PROBE_SECONDS) -> dict:
+                      seconds: float = PROBE_SECONDS, noise: float = 0.0) -> dict:
     torch.set_num_threads(1)
+    if noise < 0:
+        raise ValueError(f"noise {noise}: expected a share of the action std, 0 or more")
     checkpoints = run_checkpoints(run_dir, every)
     policy = LLCPolicy(Path(like), len(command_grid()))  # a bad `like` fails before any rollout
-    env = LLCEnv(LLCEnvConfig(num_envs=policy.num_robots, seed=seed, resample_probability=0.0,
-                              physics_dt=rc.PHYSICS_DT, gait_lateral_lift=policy.lateral_lift))
+    env = probe_env(policy, Path(like), seed)
     rows = []
     for iteration, path in checkpoints:
         weights = policy_weights(path, policy.group)
@@ -100,6 +144,8 @@ def run_llc_run_bench(run_dir: Path, like: Path, every: int = 1, seed: int = 11,
         except RuntimeError as err:
             raise CheckpointError(f"{path}: weights do not fit {like}: {err}") from err
         policy.reset()
-        rows.append({"iteration": iteration, **probe(env, policy, seed, seconds)})
-    return {"run_dir": str(run_dir), "like": str(like), "seed": seed,
+        acting = (NoisyPolicy(policy, noise * weights["distribution.std_param"].numpy(), seed)
+                  if noise > 0 else policy)
+        rows.append({"iteration": iteration, **probe(env, acting, seed, seconds)})
+    return {"run_dir": str(run_dir), "like": str(like), "seed": seed, "noise": noise,
             "probe_seconds": seconds, "checkpoints": rows}

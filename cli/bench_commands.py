@@ -69,12 +69,16 @@ def bench_llc_run(run_dir: Path = typer.Argument(..., help="Folder of a teacher 
                                             "the last)."),
                   seed: int = typer.Option(11, help="Seed of the probe's robots (not a "
                                            "seed of `bench llc`'s figures)."),
+                  noise: float = typer.Option(0.0, help="Draw the actions around the mean "
+                                              "with this share of each checkpoint's action "
+                                              "std (1: as PPO's rollouts do)."),
                   as_json: JsonOption = False) -> None:
-    """A run's saved checkpoints side by side: flat tracking, yaw, cruise COT, leg power."""
+    """A run's saved checkpoints side by side: flat tracking, yaw, cruise COT, leg power and
+    the training reward a step of the cruise."""
     from bench.llc_run import run_llc_run_bench
     from policies.checkpoints import CheckpointError
 
     try:
-        emit(run_llc_run_bench(run_dir, like, every=every, seed=seed), as_json)
+        emit(run_llc_run_bench(run_dir, like, every=every, seed=seed, noise=noise), as_json)
     except (CheckpointError, ValueError) as err:
         fail(str(err))

@@ -1,15 +1,13 @@
+import numpy as np
 import pytest
 import torch
 from typer.testing import CliRunner
 
-from bench.llc_run import probe, run_checkpoints, run_llc_run_bench
+from bench.llc_run import NoisyPolicy, probe, probe_env, run_checkpoints, run_llc_run_bench
 from cli.main import app
 from policies.checkpoints import CHECKPOINT_DIR, CheckpointError, load_checkpoint
 from policies.llc import layout
-from policies.llc.config import LLCEnvConfig
-from policies.llc.env import LLCEnv
 from policies.llc.policy import LLCPolicy
-from sim.robot import constants as rc
 
 TEACHER = CHECKPOINT_DIR / "llc_teacher.pt"
 
@@ -37,14 +35,37 @@ def test_a_run_bench_probes_each_checkpoint_with_its_own_weights(tmp_path):
     rows = run_llc_run_bench(tmp_path, TEACHER, seconds=3.0)["checkpoints"]
     assert [r["iteration"] for r in rows] == [5, 9]
     teacher = LLCPolicy(TEACHER, 45)
-    env = LLCEnv(LLCEnvConfig(num_envs=45, seed=11, resample_probability=0.0,
-                              physics_dt=rc.PHYSICS_DT, gait_lateral_lift=teacher.lateral_lift))
+    env = probe_env(teacher, TEACHER, 11)
+    assert env.cfg.rewards.idle_leg_power == 0.004  # the committed teacher's scale, not 0
     assert rows[0] == {"iteration": 5, **probe(env, teacher, 11, seconds=3.0)}
     # the committed teacher tracks its grid within the 0.15 m/s and cruises near 1.5
     assert rows[0]["flat_tracking_error_mps"] < 0.15
     assert abs(rows[0]["mean_speed_flat_1p5mps"] - 1.5) < 0.1
     assert 0.05 < rows[0]["cot_flat_1p5mps"] < 0.2
     assert rows[1]["flat_tracking_error_mps"] > rows[0]["flat_tracking_error_mps"] + 0.05
+
+    # with the training's exploration noise the same weights earn less a step of the cruise
+    # (twenty-ninth sitting: 2.97 against 5.75) and the legs work harder (107 W against 19)
+    (tmp_path / "model_9.pt").unlink()
+    noisy = run_llc_run_bench(tmp_path, TEACHER, seconds=3.0, noise=1.0)["checkpoints"][0]
+    assert noisy["cruise_reward_per_step"] < rows[0]["cruise_reward_per_step"] - 1.0
+    assert noisy["leg_power_w"] > 2 * rows[0]["leg_power_w"]
+
+
+class _StillPolicy:
+    group, num_robots = "teacher", 4000
+
+    def act(self, obs):
+        return np.full((len(obs), 16), 0.5)
+
+
+def test_noisy_actions_spread_around_the_mean_with_the_given_std():
+    std = np.linspace(0.05, 0.3, 16)
+    actions = NoisyPolicy(_StillPolicy(), std, seed=3).act(np.zeros((4000, 1)))
+    assert np.allclose(actions.mean(0), 0.5, atol=4 * 0.3 / np.sqrt(4000))
+    assert np.allclose(actions.std(0), std, rtol=0.05)
+    with pytest.raises(ValueError, match="noise -1.0: expected a share of the action std"):
+        run_llc_run_bench(CHECKPOINT_DIR, TEACHER, noise=-1.0)
 
 
 def test_a_student_run_probed_like_a_teacher_is_refused_with_a_message(tmp_path):
