@@ -31,14 +31,13 @@ from bench.llc import FLAT_START_LEVEL, command_grid, flat_headings, rollout, tr
 from policies.checkpoints import CheckpointError
 from policies.llc.config import LLCEnvConfig, RewardScales
 from policies.llc.env import LLCEnv
+from policies.llc.pick import policy_weights
 from policies.llc.policy import LLCPolicy
 from sim import metrics
 from sim.robot import constants as rc
 
 PROBE_SECONDS = 6.0
 CRUISE_COMMAND = (1.5, 0.0, 0.0)
-# rsl-rl's runner state: the policy's weights under the teacher's or the student's key
-POLICY_KEYS = {"teacher": "actor_state_dict", "student": "student_state_dict"}
 _MODEL_FILE = re.compile(r"model_(\d+)\.pt")
 
 
@@ -53,18 +52,6 @@ def run_checkpoints(run_dir: Path, every: int = 1) -> list[tuple[int, Path]]:
         raise CheckpointError(f"{run_dir}: no model_N.pt checkpoints (not a training run folder)")
     picked = found[::every]
     return picked if picked[-1] == found[-1] else [*picked, found[-1]]
-
-
-def policy_weights(path: Path, group: str) -> dict:
-    """The policy's state dict from a runner state of a teacher or student run."""
-    try:
-        state = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as err:  # as load_checkpoint: torch raises many kinds on a bad file
-        raise CheckpointError(f"{path}: not a readable runner state: {err}") from err
-    key = POLICY_KEYS[group]
-    if not isinstance(state, dict) or key not in state:
-        raise CheckpointError(f"{path}: no {key} (not a {group} run, or not a runner state)")
-    return state[key]
 
 
 class NoisyPolicy:

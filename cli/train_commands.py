@@ -1,4 +1,5 @@
-"""`citynav train llc-teacher | llc-student`: training with progress, checkpoints and resume."""
+"""`citynav train llc-teacher | llc-student | llc-pick`: training with progress, checkpoints and
+resume, and a run's saved checkpoint exported."""
 
 from dataclasses import replace
 from pathlib import Path
@@ -207,3 +208,24 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
     except CheckpointError as err:
         fail(str(err))
     emit(summary, as_json)
+
+
+@train_app.command("llc-pick")
+def llc_pick(run_dir: Annotated[Path, typer.Argument(
+                 help="Folder of a teacher or student training run (its model_N.pt).")],
+             iteration: Annotated[int, typer.Option(
+                 "--iteration", help="N of the run's model_N.pt to export.")],
+             like: Annotated[Path, typer.Option(
+                 "--like", help="The run's exported checkpoint (its --out): architecture, "
+                 "layout and metadata.")],
+             out: Annotated[Path, typer.Option(
+                 "--out", help="Where to write the picked checkpoint (not --like).")],
+             as_json: JsonOption = False) -> None:
+    """One of a run's saved checkpoints as a policy checkpoint (with its training state)."""
+    from policies.checkpoints import CheckpointError
+    from policies.llc.pick import pick_checkpoint
+
+    try:
+        emit(pick_checkpoint(run_dir, iteration, like, out), as_json)
+    except (CheckpointError, ValueError) as err:
+        fail(str(err))
