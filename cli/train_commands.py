@@ -117,6 +117,9 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "--std-scale", help="With --new-stage-from: start the stage with its "
                     "source's action std times this (0 to 1; default 1). PPO improves the "
                     "policy with that exploration noise on.")] = None,
+                hold_std: Annotated[bool, typer.Option(
+                    "--hold-std", help="Keep the action std where the run has it (not "
+                    "learned); give it again on resuming.")] = False,
                 as_json: JsonOption = False) -> None:
     """Privileged teacher MLP with PPO on the parameterized terrains."""
     from policies.checkpoints import CheckpointError
@@ -156,6 +159,8 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         if not 0.0 < std_scale <= 1.0:
             fail(f"--std-scale {std_scale}: expected a factor above 0, at most 1")
         changes["stage_std_scale"] = std_scale
+    if hold_std:
+        changes["hold_std"] = True
     cfg = replace(cfg, **changes)
     try:
         summary = train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh,

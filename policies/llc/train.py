@@ -59,6 +59,10 @@ class TeacherTrainConfig:
     # though less without (5.52). At half the std the committed mean is the better (4.91
     # against 4.81). Twenty-ninth sitting, docs/llc.md.
     stage_std_scale: float = 1.0
+    # Hold the action std where the run has it (no gradient, no entropy push). At half the
+    # std the sixteenth stage's std grew back 0.12 -> 0.13 in 190 iterations and its drift
+    # came back with it (twenty-ninth sitting).
+    hold_std: bool = False
     # Left-right mirrored copies of every mini-batch (policies/llc/symmetry.py), since the
     # sixth sitting: the teachers so far turned one way better than the other (0.73 / 0.70
     # rad/s yaw error for +1 / -1) and never learned to step sideways either way.
@@ -398,6 +402,8 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
     env = LLCEnv(cfg.env)
     runner = OnPolicyRunner(env, teacher_runner_cfg(cfg), log_dir=str(run_dir))
     log_mirror_error_cheaply(runner.alg.symmetry)
+    # loading a state copies into the parameter and keeps it held
+    runner.alg.get_policy().distribution.std_param.requires_grad_(not cfg.hold_std)
     if seed is None and (not resume or (not own and not training_state_path(out).is_file())):
         start_at_prior(runner.alg.get_policy())
     arch = teacher_architecture(cfg)

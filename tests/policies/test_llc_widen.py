@@ -161,5 +161,10 @@ def test_a_new_stage_goes_on_from_a_teacher_with_its_own_budget_and_lift(tmp_pat
                   halved, new_stage_from=source)
     assert torch.allclose(std(halved), first_std, atol=0.025)
     assert (std(source) - first_std).min() > 0.1
+    # learned, the std moved in that iteration; held, it stays exactly where it was
+    before = std(halved)
+    assert not torch.equal(before, first_std)
+    train_teacher(replace(spent, iterations=5, hold_std=True), tmp_path / "stage2b_run", halved)
+    assert torch.equal(std(halved), before)
     with pytest.raises(ValueError, match="widen_from or new_stage_from"):
         train_teacher(cfg, tmp_path / "r", out, widen_from=source, new_stage_from=source)
