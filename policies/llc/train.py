@@ -54,10 +54,10 @@ class TeacherTrainConfig:
     desired_kl: float = 0.01
     # A new stage's exploration noise as a share of its source's action std (1: unchanged).
     # PPO improves the policy with that noise on: at the committed teacher's std (0.17-0.22
-    # of a leg action, 0.3 of a wheel action) a 1.5 m/s flat cruise earns 2.97 a step against
-    # 5.75 without the noise, and a mean that drives 10 % too fast earns more with it (3.05)
-    # though less without (5.52). At half the std the committed mean is the better (4.91
-    # against 4.81). Twenty-ninth sitting, docs/llc.md.
+    # of a leg action, 0.3 of a wheel action) a 1.5 m/s flat cruise earns 3.07 a step against
+    # 5.77 without the noise, and a mean that drives 8 % too fast earns more with it (3.14)
+    # though less without (5.53). At half the std the first mean is the better (4.98 against
+    # 4.89). `bench llc-run --noise`, twenty-ninth sitting, docs/llc.md.
     stage_std_scale: float = 1.0
     # Hold the action std where the run has it (no gradient, no entropy push). At half the
     # std the sixteenth stage's std grew back 0.12 -> 0.13 in 190 iterations and its drift
