@@ -21,7 +21,6 @@ cruise than the committed mean, and less without the noise (docs/llc.md).
 
 import json
 import re
-from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -29,7 +28,7 @@ import torch
 
 from bench.llc import FLAT_START_LEVEL, command_grid, flat_headings, rollout, tracking_errors
 from policies.checkpoints import CheckpointError
-from policies.llc.config import LLCEnvConfig, RewardScales
+from policies.llc.config import LLCEnvConfig, RewardScales, known_reward_scales
 from policies.llc.env import LLCEnv
 from policies.llc.pick import policy_weights
 from policies.llc.policy import LLCPolicy
@@ -75,9 +74,7 @@ def run_reward_scales(like: Path) -> RewardScales:
     """The reward scales a run trained with, from the metadata of its exported checkpoint."""
     meta = Path(like).with_suffix(".json")
     config = json.loads(meta.read_text()).get("config", {}) if meta.is_file() else {}
-    known = {f.name for f in fields(RewardScales)}
-    return RewardScales(**{k: v for k, v in config.get("env", {}).get("rewards", {}).items()
-                           if k in known})
+    return RewardScales(**known_reward_scales(config.get("env", {}).get("rewards", {})))
 
 
 def probe_env(policy: LLCPolicy, like: Path, seed: int) -> LLCEnv:

@@ -1,6 +1,6 @@
 """Typed configuration of the LLC training environment and its training runs."""
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 
 from policies.llc import layout
 from policies.llc.curriculum import CurriculumConfig
@@ -54,6 +54,16 @@ class RewardScales:
     joint_constraint: float = 1.0
     body_contact: float = 0.5
     survival: float = 1.0
+
+
+def reward_term_names() -> frozenset[str]:
+    return frozenset(f.name for f in fields(RewardScales))
+
+
+def known_reward_scales(scales: dict) -> dict[str, float]:
+    """The entries of a saved `rewards` record that name a term of this code's RewardScales:
+    a checkpoint's metadata may carry terms that were removed since."""
+    return {k: v for k, v in scales.items() if k in reward_term_names()}
 
 
 @dataclass(frozen=True)

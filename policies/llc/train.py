@@ -12,7 +12,7 @@ import re
 import shlex
 import sys
 import time
-from dataclasses import asdict, dataclass, field, fields, replace
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import torch
@@ -20,7 +20,7 @@ from rsl_rl.runners import DistillationRunner, OnPolicyRunner
 
 from policies.checkpoints import CHECKPOINT_DIR, CheckpointError, load_checkpoint, save_checkpoint
 from policies.llc import layout
-from policies.llc.config import LLCEnvConfig, RewardScales
+from policies.llc.config import LLCEnvConfig, known_reward_scales, reward_term_names
 from policies.llc.env import LLCEnv
 from policies.llc.symmetry import log_mirror_error_cheaply
 
@@ -549,8 +549,8 @@ def with_settings_kept_from(cfg, checkpoint_config: dict, given: frozenset[str] 
     if given is None:
         return cfg
     env = checkpoint_config.get("env", {})
-    known = {f.name for f in fields(RewardScales)}
-    rewards = {k: v for k, v in env.get("rewards", {}).items() if k in known and k not in given}
+    rewards = {k: v for k, v in known_reward_scales(env.get("rewards", {})).items()
+               if k not in given}
     share = ({"lateral_probability": env["lateral_probability"]}
              if "lateral_probability" in env and "lateral_probability" not in given else {})
     kept = with_overrides(cfg, rewards=replace(cfg.env.rewards, **rewards), **share)
@@ -564,7 +564,7 @@ def with_settings_kept_from(cfg, checkpoint_config: dict, given: frozenset[str] 
 
 def with_reward_scales(cfg, scales: dict[str, float]):
     """A copy of a train config with some reward scales changed (names of `RewardScales`)."""
-    known = {f.name for f in fields(RewardScales)}
+    known = reward_term_names()
     unknown = sorted(set(scales) - known)
     if unknown:
         raise ValueError(f"unknown reward term(s) {', '.join(unknown)}; the terms are "
