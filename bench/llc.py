@@ -179,7 +179,7 @@ def falls_by_terrain(types: np.ndarray, fell: np.ndarray) -> dict[str, list[int]
 def falls_by_tile_at_fall(xy: np.ndarray) -> dict[str, int]:
     """Falls per terrain type of the tile under the robot when it fell (`xy`: (k, 2) map
     positions; "border" for the flat margin around the grid). At the mixed rollout's speeds
-    a robot leaves its start tile within seconds: of the committed student's 13 falls on
+    a robot leaves its start tile within seconds: of the twenty-fifth student's 13 falls on
     seed 1 (twenty-sixth sitting), 6 were on a tile of another type than the start, and one
     on the border."""
     column = np.floor(np.asarray(xy)[:, 0] / TILE).astype(int)
@@ -203,7 +203,7 @@ def falls_by_cause(causes: np.ndarray) -> dict[str, int]:
 def falls_by_command_speed(commands: np.ndarray, fell: np.ndarray) -> dict[str, list[int]]:
     """[falls, episodes] per band of commanded planar speed |(v_x, v_y)| (m/s): the mixed
     rollout draws speeds up to 2.8 m/s, above the paper's missions' 1.68 m/s mean, and the
-    committed student's falls gather at the fast end (twenty-sixth sitting, docs/llc.md)."""
+    twenty-fifth student's falls gather at the fast end (twenty-sixth sitting, docs/llc.md)."""
     speed = np.hypot(commands[:, 0], commands[:, 1])
     bands = {"<1": (0.0, 1.0), "1-1.5": (1.0, 1.5), "1.5-2": (1.5, 2.0), ">=2": (2.0, np.inf)}
     masks = {name: (speed >= lo) & (speed < hi) for name, (lo, hi) in bands.items()}

@@ -15,8 +15,8 @@ the cruise.
 PPO improves a policy with its exploration noise on, so `noise` (F) probes the policies with
 their actions drawn around the mean with F times each checkpoint's own action std, as in
 training at F = 1. The twenty-ninth sitting found the stages' speed drift that way: at the
-committed teacher's std, a mean that overshoots 1.5 m/s by 8 % earns more a step of the
-cruise than the committed mean, and less without the noise (docs/llc.md).
+twenty-fifth sitting's teacher's std, a mean that overshoots 1.5 m/s by 8 % earns more a step
+of the cruise than that teacher's mean, and less without the noise (docs/llc.md).
 """
 
 import json

@@ -53,7 +53,7 @@ class TeacherTrainConfig:
     entropy_coef: float = 0.001
     desired_kl: float = 0.01
     # A new stage's exploration noise as a share of its source's action std (1: unchanged).
-    # PPO improves the policy with that noise on: at the committed teacher's std (0.17-0.22
+    # PPO improves the policy with that noise on: at the twenty-fifth teacher's std (0.17-0.22
     # of a leg action, 0.3 of a wheel action) a 1.5 m/s flat cruise earns 3.07 a step against
     # 5.77 without the noise, and a mean that drives 8 % too fast earns more with it (3.14)
     # though less without (5.53). At half the std the first mean is the better (4.98 against
