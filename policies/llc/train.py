@@ -61,7 +61,9 @@ class TeacherTrainConfig:
     stage_std_scale: float = 1.0
     # Hold the action std where the run has it (no gradient, no entropy push). At half the
     # std the sixteenth stage's std grew back 0.12 -> 0.13 in 190 iterations and its drift
-    # came back with it (twenty-ninth sitting).
+    # came back with it (twenty-ninth sitting); held at 0.13 it drifted too. Held at 0.08
+    # (0.6 of the source's) the seventeenth stage did not: cruise COT 0.102 -> 0.096 in 170
+    # iterations (thirtieth sitting, `candidates/thirtieth`).
     hold_std: bool = False
     # Left-right mirrored copies of every mini-batch (policies/llc/symmetry.py), since the
     # sixth sitting: the teachers so far turned one way better than the other (0.73 / 0.70
