@@ -258,11 +258,14 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
         raise CheckpointError(f"{folder}: the student and the teacher were trained with "
                               f"different gait priors (lateral lift {policy.lateral_lift} "
                               f"and {teacher.lateral_lift} rad): not a student and its teacher")
+    if teacher is not None and teacher.far_scan != policy.far_scan:
+        raise CheckpointError(f"{folder}: one of the student and the teacher has the far scan "
+                              f"and the other not: not a student and its teacher")
     # evaluated at the twin's 400 Hz, whatever rate the policy was trained at, through the
-    # policy's own gait prior
+    # policy's own gait prior and height scan
     env = LLCEnv(LLCEnvConfig(num_envs=n, terrain_seed=HELD_OUT_TERRAIN_SEED, seed=seed,
                               resample_probability=0.0, physics_dt=rc.PHYSICS_DT,
-                              gait_lateral_lift=policy.lateral_lift))
+                              gait_lateral_lift=policy.lateral_lift, far_scan=policy.far_scan))
     grid = command_grid()
     commands = np.resize(grid, (n, 3))
     # every flat-ground rollout runs on the flat column, headed to stay on it

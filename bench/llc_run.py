@@ -81,7 +81,7 @@ def probe_env(policy: LLCPolicy, like: Path, seed: int) -> LLCEnv:
     """The probe's robots: at the twin's physics rate, on the run's reward scales."""
     return LLCEnv(LLCEnvConfig(num_envs=policy.num_robots, seed=seed, resample_probability=0.0,
                                physics_dt=rc.PHYSICS_DT, gait_lateral_lift=policy.lateral_lift,
-                               rewards=run_reward_scales(like)))
+                               far_scan=policy.far_scan, rewards=run_reward_scales(like)))
 
 
 def probe(env: LLCEnv, policy: LLCPolicy, seed: int, seconds: float = PROBE_SECONDS) -> dict:

@@ -120,6 +120,10 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 hold_std: Annotated[bool, typer.Option(
                     "--hold-std", help="Keep the action std where the run has it (not "
                     "learned); give it again on resuming.")] = False,
+                far_scan: Annotated[bool, typer.Option(
+                    "--far-scan", help="Observe heights on rings around the base out to "
+                    "1.5 m as well; a source checkpoint without them is widened into them, "
+                    "a resumed run keeps its checkpoint's scan.")] = False,
                 as_json: JsonOption = False) -> None:
     """Privileged teacher MLP with PPO on the parameterized terrains."""
     from policies.checkpoints import CheckpointError
@@ -130,7 +134,8 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         with_reward_scales,
     )
 
-    cfg = with_overrides(TeacherTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
+    cfg = with_overrides(TeacherTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs,
+                         far_scan=far_scan)
     changes = {}
     try:
         scales = parse_scales(reward or [])

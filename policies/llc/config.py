@@ -118,6 +118,10 @@ class LLCEnvConfig:
     # and a resumed run take it from the checkpoint. 0.5 moved zero action at 0.53 m/s for
     # 0.6 sideways where GAIT_LIFT moved it at 0.25 (docs/llc.md, "Lateral lift").
     gait_lateral_lift: float = layout.GAIT_LIFT
+    # Heights on rings around the base out to 1.5 m as well (layout.FAR_HEIGHTS_TERM), in
+    # both observation groups: a policy's own, like the lateral lift. Off for the committed
+    # pair; `citynav train llc-teacher --far-scan` widens a teacher into it.
+    far_scan: bool = False
     # Command curriculum: commands are drawn from scale x the full ranges; the scale grows by
     # a step whenever finished episodes track well on average, and shrinks when they do not.
     command_scale_start: float = 0.5

@@ -245,11 +245,13 @@ class LLCEnv(VecEnv):
         s = self._state()
         xpos = self.batch.bind("xpos")
         heights = observe.height_scan(self.qpos, xpos, self.rl, s["yaw"], self.terrain.height)
+        far = (observe.far_height_scan(self.qpos, self.rl, s["yaw"], self.terrain.height)
+               if self.cfg.far_scan else None)
         normals = self.terrain.normal(xpos[:, self.rl.wheel_bodies, :2])
         teacher = observe.teacher_observation(
             self.qpos, self.qvel, s, self.rl, heights, normals, self.actions, self.commands,
             self.phase, self.friction[:, self.world_geoms[0], 0], self.actuators.c1[:, 0],
-            self.actuators.c2[:, 0])
+            self.actuators.c2[:, 0], far)
 
         def noisy(x, std):
             return x + rng.normal(0.0, std, x.shape)
@@ -261,10 +263,12 @@ class LLCEnv(VecEnv):
         joint_noise = np.r_[np.full(NUM_LEG, noise.joint_position), np.zeros(4)]
         velocity_noise = np.r_[np.full(NUM_LEG, noise.joint_velocity),
                                np.full(4, noise.wheel_velocity)]
+        offset = self.height_offset[:, None]  # the map's drift: the same under every sample
         student = observe.student_observation(
             noisy(accel, noise.accel), noisy(gyro, noise.gyro), noisy(q, joint_noise),
             noisy(qd, velocity_noise), self.actions, self.commands, self.phase,
-            noisy(heights + self.height_offset[:, None], noise.heights))
+            noisy(heights + offset, noise.heights),
+            None if far is None else noisy(far + offset, noise.heights))
         return TensorDict({"teacher": torch.from_numpy(teacher),
                            "student": torch.from_numpy(student)}, batch_size=[n])
 

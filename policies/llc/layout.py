@@ -3,12 +3,18 @@
 The training environment fills them from simulated ground truth (+ noise for the student);
 the mission runner fills the student's from the IMU, the encoders and the elevation map.
 Heights are `base_z - terrain_z - NOMINAL_BASE_HEIGHT`, clipped to +-1 m, at the points of
-`policies.observations.llc_wheel_scan_offsets` (rings around each wheel, yaw-aligned).
+`policies.observations.llc_wheel_scan_offsets` (rings around each wheel, yaw-aligned), and
+for a policy with the far scan also at `llc_far_scan_offsets` (rings around the base).
 """
 
 import numpy as np
 
-from policies.observations import LLC_NUM_WHEELS, LLC_POINTS_PER_WHEEL, layout_metadata
+from policies.observations import (
+    LLC_FAR_POINTS,
+    LLC_NUM_WHEELS,
+    LLC_POINTS_PER_WHEEL,
+    layout_metadata,
+)
 from sim.robot import constants as rc
 
 NUM_ACTIONS = 16  # 12 leg joint position targets, then 4 wheel velocity targets
@@ -118,6 +124,24 @@ TEACHER_TERMS = (
 )
 STUDENT_OBS_DIM = sum(n for _, n in STUDENT_TERMS)
 TEACHER_OBS_DIM = sum(n for _, n in TEACHER_TERMS)
+# A policy's option, like its lateral lift (LLCEnvConfig.far_scan): heights on rings around
+# the base out to 1.5 m (policies/observations.py), after the wheel rings, for both groups.
+FAR_HEIGHTS_TERM = ("far_heights", LLC_FAR_POINTS)
+
+
+def group_terms(group: str, far_scan: bool = False) -> tuple:
+    """The (name, size) terms of an observation group ("teacher", "student")."""
+    terms = {"teacher": TEACHER_TERMS, "student": STUDENT_TERMS}[group]
+    return (*terms, FAR_HEIGHTS_TERM) if far_scan else terms
+
+
+def obs_dim(group: str, far_scan: bool = False) -> int:
+    return sum(n for _, n in group_terms(group, far_scan))
+
+
+def far_scan_of(signature: dict) -> bool:
+    """Whether a checkpoint's layout record has the far scan."""
+    return FAR_HEIGHTS_TERM[0] in {t[0] for t in signature.get("teacher_terms", [])}
 
 
 def turn_gait_fraction(commands: np.ndarray) -> np.ndarray:
@@ -229,14 +253,14 @@ def policy_lateral_lift(signature: dict) -> float:
 
 def expected_signature(found: dict) -> dict:
     """The code's layout for a checkpoint whose file records `found` (`load_checkpoint`):
-    everything must agree but the gait prior, which is the policy's own."""
-    return layout_signature(lateral_lift_of(found))
+    everything must agree but the gait prior and the far scan, which are the policy's own."""
+    return layout_signature(lateral_lift_of(found), far_scan_of(found))
 
 
-def layout_signature(lateral_lift: float | None = GAIT_LIFT) -> dict:
+def layout_signature(lateral_lift: float | None = GAIT_LIFT, far_scan: bool = False) -> dict:
     """What a checkpoint must agree with to be loaded (see checkpoints.py). A policy's gait
     prior is its own: `lateral_lift` None is the layout of the checkpoints from before it was
-    a parameter (their lateral trot lifted by GAIT_LIFT)."""
+    a parameter (their lateral trot lifted by GAIT_LIFT). So is the far scan."""
     trot = {"period_s": GAIT_PERIOD_S, "lift": GAIT_LIFT, "haa_gain": GAIT_HAA_GAIN,
             "max_haa": GAIT_MAX_HAA, "full_speed": GAIT_FULL_SPEED,
             "hip_x": WHEEL_X.tolist(), "turn_start": TURN_GAIT_START,
@@ -244,8 +268,8 @@ def layout_signature(lateral_lift: float | None = GAIT_LIFT) -> dict:
     if lateral_lift is not None:
         trot["lateral_lift"] = lateral_lift
         trot["lateral_lift_while_turning"] = LATERAL_LIFT_WHILE_TURNING
-    return {"student_terms": [list(t) for t in STUDENT_TERMS],
-            "teacher_terms": [list(t) for t in TEACHER_TERMS],
+    return {"student_terms": [list(t) for t in group_terms("student", far_scan)],
+            "teacher_terms": [list(t) for t in group_terms("teacher", far_scan)],
             "num_actions": NUM_ACTIONS, "leg_action_scale": LEG_ACTION_SCALE,
             "wheel_action_scale": WHEEL_ACTION_SCALE,
             "wheel_feedforward": {"model": "(v_x - gain omega_z y) / r, gain from the "
@@ -259,4 +283,4 @@ def layout_signature(lateral_lift: float | None = GAIT_LIFT) -> dict:
             "nominal_base_height": NOMINAL_BASE_HEIGHT,
             "default_leg_positions": rc.DEFAULT_LEG_POSITIONS.tolist(),
             "command_ranges": {k: list(v) for k, v in COMMAND_RANGES.items()},
-            "height_scan": layout_metadata()}
+            "height_scan": layout_metadata(far_scan)}

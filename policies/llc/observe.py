@@ -13,7 +13,7 @@ import mujoco
 import numpy as np
 
 from policies.llc import layout
-from policies.observations import llc_wheel_scan_offsets
+from policies.observations import llc_far_scan_offsets, llc_wheel_scan_offsets
 from sim.actuators import NUM_LEG
 from sim.robot import constants as rc
 from sim.sensors import RobotIndex
@@ -78,29 +78,46 @@ def robot_state(qpos, qvel, cfrc_ext, rl: RobotLayout, ground: Ground) -> dict:
 
 
 _RING = llc_wheel_scan_offsets(np.zeros((1, 2)))[0]  # the pattern around one wheel
+_FAR_RINGS = llc_far_scan_offsets()
+
+
+def _heights_at(qpos, rl: RobotLayout, yaw: np.ndarray, ground: Ground,
+                offsets: np.ndarray) -> np.ndarray:
+    """(n, k) heights (layout.py's definition) at (n, k, 2) yaw-aligned base-frame offsets."""
+    a = rl.index.base_qpos_adr
+    base_xy = qpos[:, a:a + 2]
+    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    world = base_xy[:, None] + np.stack([c * offsets[..., 0] - s * offsets[..., 1],
+                                         s * offsets[..., 0] + c * offsets[..., 1]], -1)
+    h = qpos[:, a + 2, None] - ground(world) - layout.NOMINAL_BASE_HEIGHT
+    return np.clip(h, -1.0, 1.0)
 
 
 def height_scan(qpos, xpos, rl: RobotLayout, yaw: np.ndarray, ground: Ground) -> np.ndarray:
     """(n, 208) heights at the rings around the wheels (layout.py's definition)."""
     a = rl.index.base_qpos_adr
-    base_xy = qpos[:, a:a + 2]
     c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
-    rel = xpos[:, rl.wheel_bodies, :2] - base_xy[:, None]
+    rel = xpos[:, rl.wheel_bodies, :2] - qpos[:, None, a:a + 2]
     # wheel centres in the yaw-aligned base frame, then the ring pattern around them
     local = np.stack([c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1]], -1)
-    off = (local[:, :, None, :] + _RING).reshape(len(qpos), -1, 2)
-    world = base_xy[:, None] + np.stack([c * off[..., 0] - s * off[..., 1],
-                                         s * off[..., 0] + c * off[..., 1]], -1)
-    h = qpos[:, a + 2, None] - ground(world) - layout.NOMINAL_BASE_HEIGHT
-    return np.clip(h, -1.0, 1.0)
+    offsets = (local[:, :, None, :] + _RING).reshape(len(qpos), -1, 2)
+    return _heights_at(qpos, rl, yaw, ground, offsets)
+
+
+def far_height_scan(qpos, rl: RobotLayout, yaw: np.ndarray, ground: Ground) -> np.ndarray:
+    """(n, 72) heights at the far scan's rings around the base (layout.FAR_HEIGHTS_TERM)."""
+    offsets = np.broadcast_to(_FAR_RINGS, (len(qpos), *_FAR_RINGS.shape))
+    return _heights_at(qpos, rl, yaw, ground, offsets)
 
 
 def teacher_observation(qpos, qvel, state: dict, rl: RobotLayout, heights, normals, actions,
-                        commands, phase, friction, c1, c2) -> np.ndarray:
-    """(n, TEACHER_OBS_DIM): noiseless proprioception, privileged state, heights."""
+                        commands, phase, friction, c1, c2, far_heights=None) -> np.ndarray:
+    """(n, teacher obs dim): noiseless proprioception, privileged state, heights, and the far
+    scan's heights where they are given (a policy with the far scan)."""
     q, qd = qpos[:, rl.index.qpos_adr], qvel[:, rl.index.dof_adr]
     n = len(qpos)
-    return layout.concat_terms(layout.TEACHER_TERMS, {
+    far = far_heights is not None
+    return layout.concat_terms(layout.group_terms("teacher", far), {
         "angular_velocity": state["omega"], "gravity": state["gravity"],
         "leg_joint_positions": q[:, :NUM_LEG] - rc.DEFAULT_LEG_POSITIONS,
         "leg_joint_velocities": qd[:, :NUM_LEG], "wheel_velocities": qd[:, NUM_LEG:],
@@ -112,15 +129,17 @@ def teacher_observation(qpos, qvel, state: dict, rl: RobotLayout, heights, norma
         "ground_friction": np.asarray(friction, float).reshape(n, 1),
         "actuator_friction": np.stack([np.broadcast_to(c1, (n,)), np.broadcast_to(c2, (n,))],
                                       1),
-        "heights": heights})
+        "heights": heights, **({"far_heights": far_heights} if far else {})})
 
 
 def student_observation(accel, gyro, joint_q, joint_qd, actions, commands, phase,
-                        heights) -> np.ndarray:
-    """(n, STUDENT_OBS_DIM) from what the robot measures (already noisy where it is)."""
-    return layout.concat_terms(layout.STUDENT_TERMS, {
+                        heights, far_heights=None) -> np.ndarray:
+    """(n, student obs dim) from what the robot measures (already noisy where it is)."""
+    far = far_heights is not None
+    return layout.concat_terms(layout.group_terms("student", far), {
         "imu_linear_acceleration": accel, "imu_angular_velocity": gyro,
         "leg_joint_positions": joint_q[:, :NUM_LEG] - rc.DEFAULT_LEG_POSITIONS,
         "leg_joint_velocities": joint_qd[:, :NUM_LEG], "wheel_velocities": joint_qd[:, NUM_LEG:],
         "previous_actions": actions, "command": commands,
-        "gait_phase": layout.phase_features(phase), "heights": heights})
+        "gait_phase": layout.phase_features(phase), "heights": heights,
+        **({"far_heights": far_heights} if far else {})})

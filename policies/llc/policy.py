@@ -21,11 +21,12 @@ class LLCPolicy:
     def __init__(self, path: Path, num_robots: int = 1):
         payload = load_checkpoint(path, layout.expected_signature)
         self.lateral_lift = layout.policy_lateral_lift(payload["layout"])
+        self.far_scan = layout.far_scan_of(payload["layout"])
         arch = payload["architecture"]
         self.group = arch["obs_group"]
         self.obs_dim = arch["obs_dim"]
-        expected = {"teacher": layout.TEACHER_OBS_DIM, "student": layout.STUDENT_OBS_DIM}
-        if self.obs_dim != expected.get(self.group):
+        if self.group not in ("teacher", "student") or \
+                self.obs_dim != layout.obs_dim(self.group, self.far_scan):
             raise CheckpointError(f"{path}: observation size {self.obs_dim} for group "
                                   f"{self.group!r} does not match the layout")
         dummy = TensorDict({self.group: torch.zeros(1, self.obs_dim)}, batch_size=[1])

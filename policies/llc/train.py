@@ -98,14 +98,16 @@ class StudentTrainConfig:
 
 
 def teacher_architecture(cfg: TeacherTrainConfig) -> dict:
-    return {"class": "MLPModel", "obs_group": "teacher", "obs_dim": layout.TEACHER_OBS_DIM,
+    return {"class": "MLPModel", "obs_group": "teacher",
+            "obs_dim": layout.obs_dim("teacher", cfg.env.far_scan),
             "output_dim": layout.NUM_ACTIONS, "hidden_dims": list(cfg.hidden_dims),
             "activation": "elu", "obs_normalization": True,
             "distribution": {"class_name": "GaussianDistribution", "init_std": cfg.init_std}}
 
 
 def student_architecture(cfg: StudentTrainConfig) -> dict:
-    return {"class": "RNNModel", "obs_group": "student", "obs_dim": layout.STUDENT_OBS_DIM,
+    return {"class": "RNNModel", "obs_group": "student",
+            "obs_dim": layout.obs_dim("student", cfg.env.far_scan),
             "output_dim": layout.NUM_ACTIONS, "hidden_dims": list(cfg.hidden_dims),
             "activation": "elu", "obs_normalization": True, "rnn_type": "gru",
             "rnn_hidden_dim": cfg.rnn_hidden_dim, "rnn_num_layers": 1,
@@ -334,19 +336,23 @@ def scale_action_std(actor: torch.nn.Module, factor: float) -> None:
         actor.distribution.std_param.mul_(factor)
 
 
-def widened_seed(source: Path, run_dir: Path) -> Path:
+def widened_seed(source: Path, run_dir: Path, far_scan: bool) -> Path:
     """The training state beside the teacher checkpoint `source`, widened to the code's
-    teacher layout (policies/llc/widen.py; the same state where the layout is the same) and
-    written into the run folder."""
+    teacher layout with or without the far scan (policies/llc/widen.py; the same state where
+    the layout is the same) and written into the run folder."""
     from policies.llc.widen import WidenError, widen_training_state
 
     state_path, old = training_state_path(source), _metadata(source).get("layout")
     if not state_path.is_file() or old is None:
         raise CheckpointError(f"{source}: widening needs its metadata and {state_path.name}")
+    if layout.far_scan_of(old) and not far_scan:
+        raise CheckpointError(f"{source} observes the far scan: a stage from it must as well "
+                              f"(--far-scan)")
     try:
         state = widen_training_state(torch.load(state_path, map_location="cpu",
                                                 weights_only=True),
-                                     old["teacher_terms"], layout.TEACHER_TERMS)
+                                     old["teacher_terms"],
+                                     layout.group_terms("teacher", far_scan))
     except WidenError as err:
         raise CheckpointError(f"{source}: cannot widen to this layout: {err}") from err
     seed = run_dir / f"widened_{source.stem}.pt"
@@ -390,14 +396,20 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
         log.info("the run folder has checkpoints of its own: resuming those, not %s",
                  source_checkpoint)
     elif source_checkpoint is not None:  # before building the env: a bad source fails at once
-        seed = (widened_seed(Path(source_checkpoint), run_dir), Path(source_checkpoint))
+        seed = (widened_seed(Path(source_checkpoint), run_dir, cfg.env.far_scan),
+                Path(source_checkpoint))
     # a run that goes on trains with the gait prior it was trained with so far
     goes_on = resume and (own or training_state_path(out).is_file())
     origin = seed[1] if seed else (out if goes_on else None)  # the checkpoint it goes on from
     if seed is not None and new_stage_from is not None:
         stages = earlier_stages(seed[1])
     elif origin is not None and origin.is_file():
-        cfg = with_gait_prior_of(cfg, _metadata(origin).get("layout", {}))
+        # a run that goes on keeps its gait prior and height scan; a widened one (seed) the
+        # scan it was widened into
+        scan = cfg.env.far_scan
+        cfg = with_policy_layout_of(cfg, _metadata(origin).get("layout", {}))
+        if seed is not None:
+            cfg = with_overrides(cfg, far_scan=scan)
         stages = _metadata(origin).get("earlier_stages", [])
     if origin is not None and origin.is_file():
         cfg = with_settings_kept_from(cfg, _metadata(origin).get("config", {}), given)
@@ -415,7 +427,7 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
 
     def export(r, progress):
         save_checkpoint(out, r.alg.get_policy().state_dict(), arch,
-                        layout.layout_signature(cfg.env.gait_lateral_lift),
+                        layout.layout_signature(cfg.env.gait_lateral_lift, cfg.env.far_scan),
                         {"kind": "llc_teacher", "command": _command_line(),
                          "config": asdict(cfg), "curriculum": env.curriculum_state(),
                          **progress, **({"earlier_stages": stages} if stages else {})})
@@ -437,7 +449,8 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
     torch.set_num_threads(1)
     teacher_path = Path(cfg.teacher_checkpoint)
     teacher = load_checkpoint(teacher_path, layout.expected_signature)
-    cfg = with_gait_prior_of(cfg, teacher["layout"])  # the student acts through its teacher's
+    # the student acts through its teacher's gait prior and sees its height scan
+    cfg = with_policy_layout_of(cfg, teacher["layout"])
     if not resume:
         set_aside_earlier_run(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -452,9 +465,9 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         source = Path(new_stage_from)
         stages = earlier_stages(source)
         if training_state_path(source).is_file():
-            seed = (training_state_path(source), source)
+            seed = (widened_student_seed(source, run_dir, cfg.env.far_scan), source)
         else:
-            weights = student_weights(source)
+            weights = student_weights(source, cfg.env.far_scan)
     if seed is None and weights is None and goes_on:
         stages = _metadata(out).get("earlier_stages", [])
     # the checkpoint it goes on from
@@ -489,7 +502,7 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
 
     def export(r, progress):
         save_checkpoint(out, r.alg.get_policy().state_dict(), arch,
-                        layout.layout_signature(cfg.env.gait_lateral_lift),
+                        layout.layout_signature(cfg.env.gait_lateral_lift, cfg.env.far_scan),
                         {"kind": "llc_student", "command": _command_line(),
                          "config": asdict(cfg), "teacher": cfg.teacher_checkpoint,
                          "teacher_iterations": teacher_iterations, **progress,
@@ -501,16 +514,52 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
                   seed_starts_a_stage=seed is not None)
 
 
-def student_weights(source: Path) -> tuple[dict, int]:
+def _student_scan_widening(source: Path, far_scan: bool) -> tuple | None:
+    """The (old, new) student and teacher terms that a stage with `far_scan` from the student
+    checkpoint `source` widens, or None where the layouts agree."""
+    old = _metadata(source).get("layout", {})
+    if layout.far_scan_of(old) == far_scan:
+        return None
+    if not far_scan:
+        raise CheckpointError(f"{source} observes the far scan and its teacher does not: a "
+                              f"student stage learns from a teacher that sees what it sees")
+    return (old["student_terms"], layout.group_terms("student", True),
+            old["teacher_terms"], layout.group_terms("teacher", True))
+
+
+def widened_student_seed(source: Path, run_dir: Path, far_scan: bool) -> Path:
+    """The training state beside the student checkpoint `source`, widened to the far scan
+    where its teacher has it and `source` not (policies/llc/widen.py), in the run folder."""
+    from policies.llc.widen import widen_student_training_state
+
+    state_path = training_state_path(source)
+    terms = _student_scan_widening(source, far_scan)
+    if terms is None:
+        return state_path
+    state = widen_student_training_state(
+        torch.load(state_path, map_location="cpu", weights_only=True), *terms)
+    seed = run_dir / f"widened_{source.stem}.pt"
+    torch.save(state, seed)
+    return seed
+
+
+def student_weights(source: Path, far_scan: bool = False) -> tuple[dict, int]:
     """The weights and iteration count of a student checkpoint whose training state was not
-    kept (a run folder off the repository, on another machine)."""
+    kept (a run folder off the repository, on another machine), widened to the far scan
+    where its teacher has it and `source` not."""
+    from policies.llc.widen import old_columns, widen_model
+
     checkpoint = load_checkpoint(source, layout.expected_signature)
     kind = _metadata(source).get("kind")
     if kind != "llc_student":
         raise CheckpointError(f"{source}: a new student stage starts from a student checkpoint"
                               f" (this one is {kind!r}) or from its "
                               f"{training_state_path(source).name}")
-    return checkpoint["state_dict"], int(_metadata(source).get("iterations", 0))
+    weights, terms = checkpoint["state_dict"], _student_scan_widening(source, far_scan)
+    if terms is not None:
+        columns, width = old_columns(terms[0], terms[1])
+        weights = widen_model(weights, columns, width, terms[0], terms[1])
+    return weights, int(_metadata(source).get("iterations", 0))
 
 
 def start_from_student_weights(runner, source: Path, state_dict: dict, iterations: int) -> None:
@@ -536,10 +585,12 @@ def with_overrides(cfg, **env_overrides):
     return replace(cfg, env=replace(cfg.env, **env_overrides))
 
 
-def with_gait_prior_of(cfg, checkpoint_layout: dict):
+def with_policy_layout_of(cfg, checkpoint_layout: dict):
     """A copy of a train config whose environment acts through the gait prior of a checkpoint
-    (its layout record): a run that goes on, or a student, keeps the prior it learned on."""
-    return with_overrides(cfg, gait_lateral_lift=layout.policy_lateral_lift(checkpoint_layout))
+    and observes its height scan (its layout record): a run that goes on, or a student, keeps
+    the prior and the scan it learned on."""
+    return with_overrides(cfg, gait_lateral_lift=layout.policy_lateral_lift(checkpoint_layout),
+                          far_scan=layout.far_scan_of(checkpoint_layout))
 
 
 def with_settings_kept_from(cfg, checkpoint_config: dict, given: frozenset[str] | None):

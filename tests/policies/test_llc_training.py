@@ -23,8 +23,8 @@ from policies.llc.train import (
     train_student,
     train_teacher,
     training_state_path,
-    with_gait_prior_of,
     with_overrides,
+    with_policy_layout_of,
     with_reward_scales,
     with_settings_kept_from,
 )
@@ -241,7 +241,7 @@ def test_a_checkpoint_carries_its_gait_prior(tmp_path):
     assert layout.lateral_lift_of(committed["layout"]) == 0.5
     assert LLCPolicy.load("llc-teacher").lateral_lift == 0.5
     assert LLCPolicy.load("llc").lateral_lift == 0.5
-    student = with_gait_prior_of(StudentTrainConfig(), committed["layout"])
+    student = with_policy_layout_of(StudentTrainConfig(), committed["layout"])
     assert student.env.gait_lateral_lift == 0.5
     assert TeacherTrainConfig().env.gait_lateral_lift == layout.GAIT_LIFT == 0.25
 
