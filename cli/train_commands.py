@@ -180,6 +180,9 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
 def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: Hours = 2.0,
                 run_dir: RunDir = None, out: Out = None, fresh: Fresh = False,
                 teacher: Annotated[Path | None, typer.Option(help="Teacher checkpoint.")] = None,
+                flat_teacher: Annotated[Path | None, typer.Option(
+                    "--flat-teacher", help="Labels on flat ground from this teacher checkpoint "
+                    "(same layout as --teacher), the teacher's elsewhere.")] = None,
                 new_stage_from: Annotated[Path | None, typer.Option(
                     "--new-stage-from", help="Start a new stage (its own wall-clock budget) "
                     "from this student checkpoint: its training state, or its weights with a "
@@ -205,6 +208,8 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         changes["iterations"] = iterations
     if teacher is not None:
         changes["teacher_checkpoint"] = str(teacher)
+    if flat_teacher is not None:
+        changes["flat_teacher_checkpoint"] = str(flat_teacher)
     if learning_rate is not None:
         changes["learning_rate"] = learning_rate
     if learning_epochs is not None:

@@ -93,6 +93,9 @@ class StudentTrainConfig:
     num_learning_epochs: int = 1
     rollout_std: float = 0.05
     teacher_checkpoint: str = str(CHECKPOINT_DIR / "llc_teacher.pt")
+    # Labels on flat ground from this teacher instead (policies/llc/two_teachers.py): one
+    # that drives flat ground cheaper, the configured one labelling the rest
+    flat_teacher_checkpoint: str | None = None
     stagger_episode_starts: bool = True  # as in TeacherTrainConfig
     env: LLCEnvConfig = field(default_factory=LLCEnvConfig)
 
@@ -489,6 +492,7 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         start_from_student_weights(runner, Path(new_stage_from), *weights)
     arch = student_architecture(cfg)
     teacher_iterations = _metadata(teacher_path).get("iterations")
+    labels = _flat_ground_labels(runner, cfg, teacher)
 
     def distil_from_the_configured_teacher(r):
         # a training state holds the teacher it was distilled from; a resumed student learns
@@ -501,17 +505,35 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         r.alg.learning_rate = cfg.learning_rate
 
     def export(r, progress):
+        if labels is not None:
+            log.info("labels from the flat-ground teacher since the last export: %.1f %%",
+                     100 * labels.take_flat_share())
         save_checkpoint(out, r.alg.get_policy().state_dict(), arch,
                         layout.layout_signature(cfg.env.gait_lateral_lift, cfg.env.far_scan),
                         {"kind": "llc_student", "command": _command_line(),
                          "config": asdict(cfg), "teacher": cfg.teacher_checkpoint,
                          "teacher_iterations": teacher_iterations, **progress,
+                         **({"flat_teacher": cfg.flat_teacher_checkpoint}
+                            if labels is not None else {}),
                          **({"earlier_stages": stages} if stages else {})})
 
     return _train(runner, cfg, run_dir, out, export, resume, seed,
                   after_resume=distil_from_the_configured_teacher,
                   sitting={"teacher_iterations": teacher_iterations},
                   seed_starts_a_stage=seed is not None)
+
+
+def _flat_ground_labels(runner, cfg: StudentTrainConfig, teacher: dict):
+    """The FlatGroundTeacher put into the runner where cfg names a flat-ground teacher."""
+    if cfg.flat_teacher_checkpoint is None:
+        return None
+    from policies.llc.two_teachers import install_flat_ground_teacher
+
+    flat_path = Path(cfg.flat_teacher_checkpoint)
+    flat = load_checkpoint(flat_path, layout.expected_signature)
+    log.info("labels on flat ground from %s (%s iterations)", flat_path,
+             _metadata(flat_path).get("iterations"))
+    return install_flat_ground_teacher(runner.alg, flat, teacher, flat_path, cfg.env.far_scan)
 
 
 def _student_scan_widening(source: Path, far_scan: bool) -> tuple | None:

@@ -1,0 +1,102 @@
+"""Distillation labels from two teachers: the flat-ground one where the wheel rings read flat."""
+
+import json
+from dataclasses import replace
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+import torch
+from tensordict import TensorDict
+
+from policies.checkpoints import CHECKPOINT_DIR, CheckpointError, load_checkpoint
+from policies.llc import layout
+from policies.llc.config import LLCEnvConfig
+from policies.llc.env import LLCEnv
+from policies.llc.policy import LLCPolicy
+from policies.llc.terrain import TYPES
+from policies.llc.train import (
+    StudentTrainConfig,
+    train_student,
+    training_state_path,
+    with_overrides,
+)
+from policies.llc.two_teachers import flat_ground, install_flat_ground_teacher
+from policies.llc.widen import term_slices
+
+TEACHER = CHECKPOINT_DIR / "llc_teacher.pt"
+FLAT_TEACHER = CHECKPOINT_DIR / "candidates" / "thirtieth" / "llc_teacher.pt"
+HEIGHTS = term_slices(layout.group_terms("teacher"))["heights"]
+
+
+def test_flat_ground_by_hand():
+    obs = torch.zeros(4, layout.TEACHER_OBS_DIM)
+    obs[:, HEIGHTS] = 0.1  # the base 0.1 m over its nominal height: still a plane
+    obs[1, HEIGHTS.start + 17] = 0.15  # one sample 5 cm lower: a step in a ring
+    obs[2, HEIGHTS.start + 3] = 0.085  # 1.5 cm: within the tolerance of 2 cm
+    obs[3, HEIGHTS.start + 40] = 0.125  # 2.5 cm
+    obs[3, :HEIGHTS.start] = 5.0  # other terms do not count
+    assert flat_ground(obs).tolist() == [True, False, True, False]
+    # with the far scan the wheel rings sit at the same place, the far rings do not count
+    far = torch.cat([obs, torch.full((4, 72), -0.5)], dim=1)
+    far[0, -1] = 0.4
+    assert flat_ground(far, far_scan=True).tolist() == [True, False, True, False]
+
+
+def _standing_robots(types: list[str], levels: list[int]) -> TensorDict:
+    torch.set_num_threads(1)
+    n = len(types)
+    env = LLCEnv(LLCEnvConfig(num_envs=n, num_threads=1, gait_lateral_lift=0.5))
+    env.evaluate(np.array([TYPES.index(t) for t in types]), np.array(levels),
+                 np.zeros((n, 3)), seed=0)
+    for _ in range(10):
+        obs, *_ = env.step(torch.zeros(n, layout.NUM_ACTIONS))
+    return obs
+
+
+def test_labels_from_the_flat_teacher_on_the_flat_tile_and_from_the_teacher_on_slopes_and_bumps():
+    obs = _standing_robots(["flat", "bumpy", "slope_down", "flat"], [0, 9, 9, 5])
+    assert flat_ground(obs["teacher"]).tolist() == [True, False, False, True]
+    rough, flat = LLCPolicy(TEACHER).model, LLCPolicy(FLAT_TEACHER).model
+    alg = SimpleNamespace(_raw_teacher=rough, teacher=rough)
+    labels = install_flat_ground_teacher(alg, load_checkpoint(FLAT_TEACHER,
+                                                              layout.expected_signature),
+                                         load_checkpoint(TEACHER, layout.expected_signature),
+                                         FLAT_TEACHER, far_scan=False)
+    assert alg.teacher is labels and labels.rough is rough  # the one Distillation saves
+    with torch.no_grad():
+        mixed, from_rough, from_flat = labels(obs), rough(obs), flat(obs)
+    # the two teachers disagree on every robot, so the rows say whose label each is
+    assert (from_rough - from_flat).abs().amax(dim=1).min() > 1e-3
+    assert torch.equal(mixed[[0, 3]], from_flat[[0, 3]])
+    assert torch.equal(mixed[[1, 2]], from_rough[[1, 2]])
+    assert labels.take_flat_share() == pytest.approx(0.5)
+    assert labels.take_flat_share() == 0.0  # counted anew after each take
+
+
+def test_a_flat_teacher_of_another_layout_is_refused():
+    teacher = load_checkpoint(TEACHER, layout.expected_signature)
+    other = {**teacher, "layout": layout.layout_signature(0.25)}  # another lateral lift
+    model = LLCPolicy(TEACHER).model
+    alg = SimpleNamespace(_raw_teacher=model, teacher=model)
+    with pytest.raises(CheckpointError, match="its layout differs from the teacher's"):
+        install_flat_ground_teacher(alg, other, teacher, "other.pt", far_scan=False)
+    assert alg.teacher is model  # nothing installed
+
+
+def test_a_student_stage_with_a_flat_teacher_saves_the_teacher_and_names_the_flat_one(tmp_path):
+    torch.set_num_threads(1)
+    cfg = with_overrides(replace(StudentTrainConfig(), iterations=1, save_interval=1,
+                                 num_steps_per_env=4, gradient_length=4,
+                                 teacher_checkpoint=str(TEACHER),
+                                 flat_teacher_checkpoint=str(FLAT_TEACHER)),
+                         num_envs=8, num_threads=1)
+    out = tmp_path / "llc_student.pt"
+    train_student(cfg, tmp_path / "run", out)
+    meta = json.loads(out.with_suffix(".json").read_text())
+    assert meta["flat_teacher"] == str(FLAT_TEACHER) and meta["teacher"] == str(TEACHER)
+    # the training state holds --teacher, which a resumed run distils from on rough ground
+    saved = torch.load(training_state_path(out), weights_only=False)["teacher_state_dict"]
+    for name, value in load_checkpoint(TEACHER, layout.expected_signature)["state_dict"].items():
+        assert torch.equal(saved[name], value), name
+    assert LLCPolicy(out).act(np.zeros((1, layout.STUDENT_OBS_DIM))).shape == (1, 16)
