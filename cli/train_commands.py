@@ -27,6 +27,10 @@ LateralShare = Annotated[float | None, typer.Option(
 FlatShare = Annotated[float | None, typer.Option(
     "--flat-share", help="Share of the terrain resets drawn onto flat ground on top of the "
     "terrain filter's own (default 0; a resumed run does not keep it: give it again).")]
+StairsShare = Annotated[float | None, typer.Option(
+    "--stairs-share", help="Share of the terrain resets drawn onto the stairs on top of the "
+    "terrain filter's own, spread by its weights (default 0; like --flat-share, give it again "
+    "on resuming).")]
 
 
 def parse_scales(pairs: list[str]) -> dict[str, float]:
@@ -74,12 +78,21 @@ def with_lateral_share(cfg, share: float | None):
     return with_overrides(cfg, lateral_probability=_checked_share("--lateral-share", share))
 
 
-def with_flat_share(cfg, share: float | None):
-    """A copy of a train config whose terrain resets go onto flat ground this much more."""
-    if share is None:
+def with_terrain_shares(cfg, flat: float | None, stairs: float | None = None):
+    """A copy of a train config whose terrain resets go onto flat ground and onto the stairs
+    this much more."""
+    shares = {}
+    if flat is not None:
+        shares["flat_share"] = _checked_share("--flat-share", flat)
+    if stairs is not None:
+        shares["stairs_share"] = _checked_share("--stairs-share", stairs)
+    if not shares:
         return cfg
     from policies.llc.train import with_overrides
-    curriculum = replace(cfg.env.curriculum, flat_share=_checked_share("--flat-share", share))
+    curriculum = replace(cfg.env.curriculum, **shares)
+    if curriculum.flat_share + curriculum.stairs_share > 1.0:
+        raise ValueError(f"--flat-share {curriculum.flat_share} and --stairs-share "
+                         f"{curriculum.stairs_share}: expected at most 1 together")
     return with_overrides(cfg, curriculum=curriculum)
 
 
@@ -110,6 +123,7 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "(default 0.25); a resumed or widened run keeps its checkpoint's.")] = None,
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
+                stairs_share: StairsShare = None,
                 desired_kl: Annotated[float | None, typer.Option(
                     "--desired-kl", help="KL target of PPO's adaptive learning rate "
                     "(default 0.01, the paper's).")] = None,
@@ -147,7 +161,8 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 raise ValueError(f"--lateral-lift {lateral_lift}: expected 0 to "
                                  f"{MAX_LATERAL_LIFT} rad of HFE")
             cfg = with_overrides(cfg, gait_lateral_lift=lateral_lift)
-        cfg = with_flat_share(with_lateral_share(cfg, lateral_share), flat_share)
+        cfg = with_terrain_shares(with_lateral_share(cfg, lateral_share), flat_share,
+                                  stairs_share)
     except ValueError as err:
         fail(str(err))
     if iterations is not None:
@@ -193,6 +208,7 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 learning_epochs: LearningEpochs = None,
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
+                stairs_share: StairsShare = None,
                 as_json: JsonOption = False) -> None:
     """GRU student distilled from the teacher with DAgger on noisy observations."""
     from policies.checkpoints import CheckpointError
@@ -200,7 +216,8 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
 
     cfg = with_overrides(StudentTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
     try:
-        cfg = with_flat_share(with_lateral_share(cfg, lateral_share), flat_share)
+        cfg = with_terrain_shares(with_lateral_share(cfg, lateral_share), flat_share,
+                                  stairs_share)
     except ValueError as err:
         fail(str(err))
     changes = {}

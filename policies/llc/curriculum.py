@@ -46,12 +46,22 @@ class CurriculumConfig:
     # twenty-eighth sitting). Off by default: the committed pair trained without it, and the
     # two stages with 0.25 held the leg power but drove 1.56-1.65 m/s for 1.5.
     flat_share: float = 0.0
+    # Share of the resets, past the warm-up, drawn onto the stairs columns on top of the
+    # filter's own, spread over their tiles by the filter's weights (unlike the flat share:
+    # stair levels differ, flat ones do not). The filter gave the stairs 10 % of the resets,
+    # their levels of 8-12 cm risers 1.5 % together, and 11 of the committed student's 23
+    # falls in 600 bench episodes came on stairs (thirty-fourth sitting). Off by default.
+    stairs_share: float = 0.0
 
 
 class TerrainCurriculum:
     def __init__(self, num_types: int, num_levels: int, config: CurriculumConfig | None = None,
-                 seed: int = 0):
+                 seed: int = 0, stairs_columns: tuple[int, ...] = ()):
         self.cfg = config or CurriculumConfig()
+        if self.cfg.flat_share + self.cfg.stairs_share > 1.0:
+            raise ValueError(f"flat share {self.cfg.flat_share} and stairs share "
+                             f"{self.cfg.stairs_share}: together at most 1")
+        self.stairs_columns = list(stairs_columns)
         self.success = np.full((num_types, num_levels), np.nan)
         self.rng = np.random.default_rng(seed)
         self.episodes = 0  # finished episodes folded in so far
@@ -86,14 +96,22 @@ class TerrainCurriculum:
 
     def probabilities(self) -> np.ndarray:
         """(types, levels) probability of each tile for a reset: the filter's weights, with
-        exploration over the open tiles and, past the warm-up, `flat_share` on the flat column."""
+        exploration over the open tiles and, past the warm-up, `flat_share` on the flat column
+        and `stairs_share` on the stairs columns."""
         w, open_, cfg = self.weights(), self.open_tiles(), self.cfg
         p = (1 - cfg.exploration) * w / w.sum() + cfg.exploration * open_ / open_.sum()
-        if self.warming_up() or cfg.flat_share == 0.0:
+        stairs_share = cfg.stairs_share if self.stairs_columns else 0.0
+        if self.warming_up() or cfg.flat_share + stairs_share == 0.0:
             return p
-        flat = np.zeros_like(p)
+        flat, stairs = np.zeros_like(p), np.zeros_like(p)
         flat[0] = open_[0] / open_[0].sum()
-        return (1 - cfg.flat_share) * p + cfg.flat_share * flat
+        stairs[self.stairs_columns] = w[self.stairs_columns]
+        if stairs.sum() == 0.0:  # every stairs tile at weight 0: the share stays with the filter
+            stairs_share = 0.0
+        else:
+            stairs /= stairs.sum()
+        return ((1 - cfg.flat_share - stairs_share) * p + cfg.flat_share * flat
+                + stairs_share * stairs)
 
     def sample(self, n: int) -> tuple[np.ndarray, np.ndarray]:
         """(types, levels) for n resets."""

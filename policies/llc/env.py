@@ -17,7 +17,15 @@ from tensordict import TensorDict
 from policies.llc import layout, observe, rewards
 from policies.llc.config import LLCEnvConfig
 from policies.llc.curriculum import TerrainCurriculum
-from policies.llc.terrain import BORDER, LEVELS, ROLLABLE_TYPES, TILE, TYPES, Terrain
+from policies.llc.terrain import (
+    BORDER,
+    LEVELS,
+    ROLLABLE_TYPES,
+    STAIRS_TYPES,
+    TILE,
+    TYPES,
+    Terrain,
+)
 from sim import metrics
 from sim.actuators import NUM_LEG, ActuatorModel
 from sim.robot import constants as rc
@@ -52,6 +60,7 @@ def sample_commands(rng: np.random.Generator, k: int, scale: float, cfg: LLCEnvC
     return cmd
 
 
+STAIRS_COLUMNS = tuple(TYPES.index(t) for t in STAIRS_TYPES)
 SUCCESS_FILTER = 0.2  # weight of a new velocity sample in the filtered velocity (50 Hz)
 
 
@@ -85,7 +94,8 @@ class LLCEnv(VecEnv):
         self.knee_threshold = np.array([-c.knee_threshold if leg[1] == "F" else c.knee_threshold
                                         for leg in rc.LEGS])
         self.actuators = ActuatorModel(c.num_envs)
-        self.curriculum = TerrainCurriculum(len(TYPES), LEVELS, c.curriculum, c.seed)
+        self.curriculum = TerrainCurriculum(len(TYPES), LEVELS, c.curriculum, c.seed,
+                                            STAIRS_COLUMNS)
         n = c.num_envs
         self.episode_length_buf = torch.zeros(n, dtype=torch.long)
         # steps since each robot's reset; episode_length_buf may start at random lengths

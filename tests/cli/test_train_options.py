@@ -26,6 +26,8 @@ def test_reward_scales_and_widths_parse():
     (["--lateral-lift", "1.2"], "--lateral-lift 1.2: expected 0 to 0.8 rad of HFE"),
     (["--lateral-share", "1.5"], "--lateral-share 1.5: expected a share from 0 to 1"),
     (["--flat-share", "-0.2"], "--flat-share -0.2: expected a share from 0 to 1"),
+    (["--stairs-share", "1.2"], "--stairs-share 1.2: expected a share from 0 to 1"),
+    (["--flat-share", "0.7", "--stairs-share", "0.4"], "expected at most 1 together"),
     (["--desired-kl", "0"], "--desired-kl 0.0: expected a positive KL target"),
     (["--std-scale", "0.5"], "--std-scale: only a new stage (--new-stage-from)"),
     (["--new-stage-from", "t0.pt", "--std-scale", "0"], "--std-scale 0.0: expected a factor"),
@@ -50,16 +52,19 @@ def test_lateral_share_reaches_the_config_of_teacher_and_student():
         with_lateral_share(TeacherTrainConfig(), -0.1)
 
 
-def test_flat_share_reaches_the_curriculum_of_teacher_and_student():
-    from cli.train_commands import with_flat_share
+def test_terrain_shares_reach_the_curriculum_of_teacher_and_student():
+    from cli.train_commands import with_terrain_shares
     from policies.llc.train import StudentTrainConfig, TeacherTrainConfig
 
     for cfg in (TeacherTrainConfig(), StudentTrainConfig()):
-        assert cfg.env.curriculum.flat_share == 0.0
-        shared = with_flat_share(cfg, 0.2)
+        assert cfg.env.curriculum.flat_share == 0.0 and cfg.env.curriculum.stairs_share == 0.0
+        shared = with_terrain_shares(cfg, 0.2)
         assert shared.env.curriculum.flat_share == 0.2
+        assert shared.env.curriculum.stairs_share == 0.0
         assert shared.env.curriculum.too_hard_weight == cfg.env.curriculum.too_hard_weight
-        assert with_flat_share(cfg, None) is cfg
+        both = with_terrain_shares(cfg, 0.25, 0.15).env.curriculum
+        assert (both.flat_share, both.stairs_share) == (0.25, 0.15)
+        assert with_terrain_shares(cfg, None, None) is cfg
 
 
 def test_the_settings_a_command_line_gives_are_the_ones_a_resumed_run_does_not_keep():

@@ -392,6 +392,39 @@ def test_the_flat_share_is_added_to_the_flat_column_after_the_warm_up():
     assert warm.probabilities()[0, 0] == 1.0
 
 
+def test_the_stairs_share_is_spread_over_the_stairs_by_the_filter_weights():
+    """Filter weights: flat 0.1 + 0.5 + 1.0, steps 0.5 + 0.1 (level 2 shut), stairs 0.4 + 0.3 +
+    1.0 (level 2 unseen but open): 3.9 in all. With shares 0.25 (flat) and 0.2 (stairs), each
+    tile keeps 0.55 x its filter share; flat adds 0.25 / 3 a level, stairs 0.2 x w / 1.7."""
+    cfg = CurriculumConfig(t_low=0.25, t_high=0.8, exploration=0.0, flat_warmup_episodes=0,
+                           flat_share=0.25, stairs_share=0.2)
+    cur = TerrainCurriculum(3, 3, cfg, seed=4, stairs_columns=(2,))
+    cur.load_state({"success": [[0.9, 0.5, -1], [0.5, 0.2, -1], [0.4, 0.3, -1]], "episodes": 0})
+    w = np.array([[0.1, 0.5, 1.0], [0.5, 0.1, 0.0], [0.4, 0.3, 1.0]])
+    expected = 0.55 * w / 3.9
+    expected[0] += 0.25 / 3
+    expected[2] += 0.2 * w[2] / 1.7
+    p = cur.probabilities()
+    assert p == pytest.approx(expected)
+    assert p.sum(1) == pytest.approx([0.2256 + 0.25, 0.0846, 0.2397 + 0.2], abs=1e-4)
+    # without stairs columns (a terrain that has none) the share is not drawn
+    no_stairs, no_share = (TerrainCurriculum(3, 3, c, seed=4)
+                           for c in (cfg, replace(cfg, stairs_share=0.0)))
+    for c in (no_stairs, no_share):
+        c.load_state(cur.state())
+    assert no_stairs.probabilities() == pytest.approx(no_share.probabilities())
+    assert no_share.probabilities()[2].sum() == pytest.approx(0.75 * 1.7 / 3.9)
+    with pytest.raises(ValueError, match="together at most 1"):
+        TerrainCurriculum(3, 3, replace(cfg, flat_share=0.9), stairs_columns=(2,))
+
+
+def test_the_env_names_the_stairs_columns_of_its_terrain():
+    from policies.llc.env import STAIRS_COLUMNS
+    from policies.llc.terrain import TYPES
+
+    assert [TYPES[i] for i in STAIRS_COLUMNS] == ["stairs_up", "stairs_down"]
+
+
 def test_curriculum_state_round_trip_keeps_unseen_tiles_unseen():
     cur = TerrainCurriculum(2, 3, CurriculumConfig(exploration=0.0, flat_warmup_episodes=0))
     cur.update(np.array([0]), np.array([0]), np.array([0.7]))
