@@ -13,7 +13,8 @@ randomization) on a terrain generated with a seed never used in training:
   distribution, on tiles of every type, levels 0-4, with the training pushes (with its
   95 % interval, the falls and episodes of each start tile's terrain type and of each band
   of commanded speed, the falls per terrain type of the tile where they happened, and per
-  cause: tipped over, base on the ground, or base low);
+  cause: tipped over, base on the ground, or base low; and by the speed over the second
+  before: near the command, or held back below it);
 - max step up / down, max slope down (and up) and max stair riser at 1 m/s: the highest tile
   level crossed by >= half of the robots (start 1.5 m from the edge; success = 2.5 m travelled
   without a fall), on success rates fitted non-increasing in the level, so that one level
@@ -210,6 +211,28 @@ def falls_by_command_speed(commands: np.ndarray, fell: np.ndarray) -> dict[str, 
     return {name: [int(fell[m].sum()), int(m.sum())] for name, m in masks.items()}
 
 
+HELD_BACK = 0.75  # of the commanded speed, over the last second before a fall
+FALL_WINDOW_STEPS = round(1.0 / rc.LLC_DT)
+
+
+def speed_before_fall(v: np.ndarray, fell_at: np.ndarray, robots: np.ndarray) -> np.ndarray:
+    """Mean planar base speed (m/s) over the second before each robot's fall (`v`: (steps,
+    n, 3) base-frame velocities; `fell_at`: the step of each fall; `robots`: the robots that
+    fell), over the steps there are where one falls within its first second."""
+    speed = np.hypot(v[:, :, 0], v[:, :, 1])
+    return np.array([speed[max(0, fell_at[i] - FALL_WINDOW_STEPS):max(1, fell_at[i]), i].mean()
+                     for i in robots])
+
+
+def falls_by_speed_before(speed: np.ndarray, commanded: np.ndarray) -> dict[str, int]:
+    """Falls of robots still near their command over the second before ("at_speed": at
+    least 75 % of it) and of robots held back below it, as at a riser they could not climb:
+    of the committed student's 10 falls on seeds 1-3, 4 came at a step edge at speed and 4
+    on stairs at 0.15-1.3 m/s against 2-2.4 commanded (thirty-fourth sitting)."""
+    at_speed = np.asarray(speed) >= HELD_BACK * np.asarray(commanded)
+    return {"at_speed": int(at_speed.sum()), "held_back": int((~at_speed).sum())}
+
+
 def monotone_success(crossed: np.ndarray, robots: np.ndarray) -> np.ndarray:
     """Success rates per level, fitted non-increasing in the level (pool-adjacent-violators,
     weighted by the robots per level): a higher step is never easier, so a level that falls
@@ -336,6 +359,10 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     result["falls_by_tile_at_fall"] = falls_by_tile_at_fall(mixed["fell_xy"][:episodes][fell])
     result["falls_by_command_speed"] = falls_by_command_speed(mixed["commands"][:episodes], fell)
     result["falls_by_cause"] = falls_by_cause(mixed["fell_causes"][:episodes][fell])
+    fallen = np.flatnonzero(fell)
+    before = speed_before_fall(mixed["v"], mixed["fell_at"], fallen)
+    result["falls_by_speed_before"] = falls_by_speed_before(
+        before, np.hypot(*mixed["commands"][fallen, :2].T))
 
     per_level = max(1, n // LEVELS)
     result["crossed_per_level"] = {"robots_per_level": per_level}

@@ -9,12 +9,14 @@ from bench.llc import (
     command_grid,
     falls_by_cause,
     falls_by_command_speed,
+    falls_by_speed_before,
     falls_by_terrain,
     falls_by_tile_at_fall,
     flat_headings,
     followed_mean,
     highest_level_crossed,
     monotone_success,
+    speed_before_fall,
     tracking_errors,
     wheel_friction_cot,
     wilson_interval,
@@ -129,6 +131,24 @@ def test_a_flip_is_a_flip_whatever_else_touched():
                        [True, False, False], [False, False, True], [False, True, True]])
     assert falls_by_cause(causes) == {"flipped": 3, "base_contact": 2, "low": 1}
     assert falls_by_cause(np.zeros((0, 3), bool)) == {"flipped": 0, "base_contact": 0, "low": 0}
+
+
+def test_the_speed_before_a_fall_tells_an_edge_met_at_speed_from_a_robot_held_back():
+    # 50 Hz: the second before a fall is 50 steps. Robot 0 drives (1.2, 1.6) = 2.0 m/s until
+    # it falls at step 80; robot 1 crawls at 0.5 m/s (steps 0-59), then 1.0 (60-99) and falls
+    # at step 100: (10 x 0.5 + 40 x 1.0) / 50 = 0.9; robot 2 falls at step 20, after 20 steps
+    # at 3.0; robot 3 does not fall
+    v = np.zeros((200, 4, 3))
+    v[:, 0, :2] = [1.2, 1.6]
+    v[:60, 1, 0], v[60:, 1, 0] = 0.5, 1.0
+    v[:, 2, 1] = -3.0
+    fell_at = np.array([80, 100, 20, 200])
+    before = speed_before_fall(v, fell_at, np.array([0, 1, 2]))
+    assert before == pytest.approx([2.0, 0.9, 3.0])
+    # commanded 2.5 (2.0 is 80 % of it: at speed), 2.0 (0.9 is 45 %), 4.0 (3.0 is exactly 75 %)
+    assert falls_by_speed_before(before, np.array([2.5, 2.0, 4.0])) == {
+        "at_speed": 2, "held_back": 1}
+    assert falls_by_speed_before(np.zeros(0), np.zeros(0)) == {"at_speed": 0, "held_back": 0}
 
 
 def test_falls_are_placed_on_the_tile_under_the_robot():
