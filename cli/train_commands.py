@@ -206,6 +206,9 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "--learning-rate", help="Adam's rate, also for a resumed run (default "
                     "1e-3).")] = None,
                 learning_epochs: LearningEpochs = None,
+                rollout_std: Annotated[float | None, typer.Option(
+                    "--rollout-std", help="Std of the noise on the student's actions in the "
+                    "DAgger rollouts, also for a resumed run (default 0.05).")] = None,
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
                 stairs_share: StairsShare = None,
@@ -231,6 +234,10 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         changes["learning_rate"] = learning_rate
     if learning_epochs is not None:
         changes["num_learning_epochs"] = learning_epochs
+    if rollout_std is not None:
+        if not 0.0 < rollout_std <= 1.0:
+            fail(f"--rollout-std {rollout_std}: expected a std above 0, at most 1")
+        changes["rollout_std"] = rollout_std
     if changes:
         cfg = replace(cfg, **changes)
     try:

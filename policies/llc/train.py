@@ -91,6 +91,8 @@ class StudentTrainConfig:
     # 24-step rollouts, one step per iteration (0.7 s of a ~10 s iteration here)
     gradient_length: int = 24
     num_learning_epochs: int = 1
+    # std of the Gaussian noise on the student's actions in DAgger rollouts (DART: wider
+    # noise shows the teacher states off the student's path to label); also for a resumed run
     rollout_std: float = 0.05
     teacher_checkpoint: str = str(CHECKPOINT_DIR / "llc_teacher.pt")
     # Labels on flat ground from this teacher instead (policies/llc/two_teachers.py): one
@@ -339,6 +341,12 @@ def scale_action_std(actor: torch.nn.Module, factor: float) -> None:
         actor.distribution.std_param.mul_(factor)
 
 
+def set_rollout_std(student: torch.nn.Module, std: float) -> None:
+    """Set the fixed std of a student's rollout noise (loaded weights carry their own)."""
+    with torch.no_grad():
+        student.distribution.std_param.fill_(std)
+
+
 def widened_seed(source: Path, run_dir: Path, far_scan: bool) -> Path:
     """The training state beside the teacher checkpoint `source`, widened to the code's
     teacher layout with or without the far scan (policies/llc/widen.py; the same state where
@@ -490,6 +498,7 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
             env.load_curriculum_state(curriculum)
     if weights is not None:
         start_from_student_weights(runner, Path(new_stage_from), *weights)
+        set_rollout_std(runner.alg.get_policy(), cfg.rollout_std)
     arch = student_architecture(cfg)
     teacher_iterations = _metadata(teacher_path).get("iterations")
     labels = _flat_ground_labels(runner, cfg, teacher)
@@ -503,6 +512,7 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         for group in r.alg.optimizer.param_groups:
             group["lr"] = cfg.learning_rate
         r.alg.learning_rate = cfg.learning_rate
+        set_rollout_std(r.alg.get_policy(), cfg.rollout_std)
 
     def export(r, progress):
         if labels is not None:

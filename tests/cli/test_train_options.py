@@ -40,6 +40,15 @@ def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     assert not (tmp_path / "run").exists() and not (tmp_path / "t.pt").exists()
 
 
+@pytest.mark.parametrize("std", ["0", "1.5"])
+def test_a_student_rollout_std_out_of_range_is_refused(tmp_path, std):
+    result = CliRunner().invoke(app, ["train", "llc-student", "--run-dir", str(tmp_path / "run"),
+                                      "--out", str(tmp_path / "s.pt"), "--rollout-std", std])
+    assert result.exit_code != 0 and result.stdout == ""
+    assert f"error: --rollout-std {float(std)}: expected a std above 0" in result.stderr
+    assert not (tmp_path / "run").exists() and not (tmp_path / "s.pt").exists()
+
+
 def test_lateral_share_reaches_the_config_of_teacher_and_student():
     from cli.train_commands import with_lateral_share
     from policies.llc.train import StudentTrainConfig, TeacherTrainConfig

@@ -113,13 +113,17 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     other_teacher = tmp_path / "other_teacher.pt"
     save_checkpoint(other_teacher, moved, first["architecture"], layout.layout_signature(),
                     {"kind": "llc_teacher", "iterations": 99})
-    # ... and at the configured learning rate, not the 1e-3 saved with the optimizer state
+    # ... at the configured learning rate, not the 1e-3 saved with the optimizer state, and
+    # with the configured rollout noise, not the 0.05 saved with the student's weights
     train_student(replace(student_cfg, iterations=3, teacher_checkpoint=str(other_teacher),
-                          learning_rate=2e-4), tmp_path / "student_run", student_out)
+                          learning_rate=2e-4, rollout_std=0.2), tmp_path / "student_run",
+                  student_out)
     state = torch.load(training_state_path(student_out), weights_only=False)
     for name, value in moved.items():
         assert torch.equal(state["teacher_state_dict"][name], value), name
     assert [g["lr"] for g in state["optimizer_state_dict"]["param_groups"]] == [2e-4]
+    assert torch.equal(state["student_state_dict"]["distribution.std_param"],
+                       torch.full((16,), 0.2))
     # a stage whose wall-clock budget is spent trains no further
     spent = replace(student_cfg, iterations=5, stage_budget_s=0.0)
     assert train_student(spent, tmp_path / "student_run", student_out)["iterations"] == 3
