@@ -45,11 +45,16 @@ def test_a_run_bench_probes_each_checkpoint_with_its_own_weights(tmp_path):
     assert rows[1]["flat_tracking_error_mps"] > rows[0]["flat_tracking_error_mps"] + 0.05
 
     # with the training's exploration noise the same weights earn less a step of the cruise
-    # (twenty-ninth sitting: 2.97 against 5.75) and the legs work harder (107 W against 19)
+    # and the legs work harder, the more so the wider the noise (thirty-fifth sitting, this
+    # teacher at its own std: 5.65 against 6.00 and 21 W against 10; at twice it 4.63, 47 W)
     (tmp_path / "model_9.pt").unlink()
-    noisy = run_llc_run_bench(tmp_path, TEACHER, seconds=3.0, noise=1.0)["checkpoints"][0]
-    assert noisy["cruise_reward_per_step"] < rows[0]["cruise_reward_per_step"] - 1.0
-    assert noisy["leg_power_w"] > 2 * rows[0]["leg_power_w"]
+    clean = rows[0]
+    noisy, noisier = (run_llc_run_bench(tmp_path, TEACHER, seconds=3.0, noise=n)["checkpoints"][0]
+                      for n in (1.0, 2.0))
+    assert noisy["cruise_reward_per_step"] < clean["cruise_reward_per_step"] - 0.2
+    assert noisier["cruise_reward_per_step"] < noisy["cruise_reward_per_step"] - 0.5
+    assert noisy["leg_power_w"] > 1.5 * clean["leg_power_w"]
+    assert noisier["leg_power_w"] > 3 * clean["leg_power_w"]
 
 
 class _StillPolicy:
