@@ -6,7 +6,8 @@ randomization) on a terrain generated with a seed never used in training:
 - yaw tracking in both directions; COT and wheel contact at 1.5 m/s on flat ground (after
   the first second, as tracking), the COT that the robots' randomized wheel friction alone
   costs at the speeds they drove, the power that driving wheels push into braking ones
-  there, and the legs' power. Flat-ground rollouts run up the flat column, headed so that
+  there, the legs' power, and the COT of the robots under and over the middle of the
+  randomized joint friction (C1). Flat-ground rollouts run up the flat column, headed so that
   they stay on it (`flat_headings`), and are followed until a robot falls or leaves flat
   ground;
 - fall rate: 20 s episodes with one random command each, drawn from the full training
@@ -160,6 +161,22 @@ def wheel_friction_cot(speed: np.ndarray, c1: np.ndarray, c2: np.ndarray, mass: 
     m g v. `cot_flat_1p5mps` includes it: no policy drives below it."""
     omega = speed / rc.WHEEL_RADIUS
     return 4 * (c1 * omega + c2) * omega / (mass * metrics.GRAVITY * speed)
+
+
+def cot_by_joint_friction(cot: np.ndarray, moving: np.ndarray, c1: np.ndarray,
+                          split: float) -> tuple[float, float]:
+    """The mean COT of the robots whose viscous joint friction C1 (`c1`, (n,)) lies under
+    `split` and of those at or over it, over the samples `moving` ((T, n)); NaN for a half
+    without samples. The teacher observes C1 and C2 and the student must infer them: the
+    committed student's COT gap to its teacher lay in the upper half of C1 (thirty-sixth
+    sitting, docs/llc.md)."""
+    low = np.asarray(c1) < split
+
+    def mean(robots: np.ndarray) -> float:
+        where = moving & robots[None]
+        return float(cot[where].mean()) if where.any() else np.nan
+
+    return mean(low), mean(~low)
 
 
 def wilson_interval(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
@@ -333,6 +350,11 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     c1, c2 = cruise["wheel_friction"]
     floor = wheel_friction_cot(np.maximum(speed, 1e-9), c1[None], c2[None], env.index.mass)
     result["cot_wheel_friction_floor"] = _mean_figure(floor, moving, 4)
+    # ... and the COT under and over the middle of the randomized joint friction's range
+    middle = float(np.mean(env.cfg.randomization.coulomb_c1))
+    low, high = cot_by_joint_friction(cot, moving, c1, middle)
+    result["cot_flat_1p5mps_low_joint_friction"] = _figure(low, 4)
+    result["cot_flat_1p5mps_high_joint_friction"] = _figure(high, 4)
     # the wheels' fight inside it: power that driving wheels push into braking ones (W)
     result["wheel_power_circulation_w"] = _mean_figure(cruise["circulation"], moving, 1)
     result["positive_power_w"] = _mean_figure(cruise["power"], moving, 1)

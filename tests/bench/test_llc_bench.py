@@ -7,6 +7,7 @@ from bench.llc import (
     FLAT_COLUMN_END,
     FLAT_START_LEVEL,
     command_grid,
+    cot_by_joint_friction,
     falls_by_cause,
     falls_by_command_speed,
     falls_by_speed_before,
@@ -104,6 +105,21 @@ def test_wheel_friction_floor_of_the_cot():
     assert floor[0] == pytest.approx(52.0 / (50.0 * 9.81 * 1.4))
     # frictionless joints roll for free
     assert wheel_friction_cot(np.array([1.4]), np.zeros(1), np.zeros(1), 50.0)[0] == 0.0
+
+
+def test_cot_is_split_by_the_robots_joint_friction():
+    # three robots, two samples each; C1 0.05 and 0.15 lie under and over the 0.1 split,
+    # 0.1 itself counts as high. Robot 0's second sample was not moving: left out
+    cot = np.array([[0.08, 0.12, 0.10],
+                    [0.50, 0.14, 0.12]])
+    moving = np.array([[True, True, True],
+                       [False, True, True]])
+    low, high = cot_by_joint_friction(cot, moving, np.array([0.05, 0.15, 0.1]), 0.1)
+    assert low == pytest.approx(0.08)
+    assert high == pytest.approx((0.12 + 0.10 + 0.14 + 0.12) / 4)
+    # a half without robots reads NaN, not 0
+    low, high = cot_by_joint_friction(cot, moving, np.array([0.2, 0.2, 0.2]), 0.1)
+    assert np.isnan(low) and high == pytest.approx(np.mean([0.08, 0.12, 0.10, 0.14, 0.12]))
 
 
 def test_falls_are_counted_per_terrain_type_drawn():
