@@ -209,6 +209,10 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 rollout_std: Annotated[float | None, typer.Option(
                     "--rollout-std", help="Std of the noise on the student's actions in the "
                     "DAgger rollouts, also for a resumed run (default 0.05).")] = None,
+                reconstruction_weight: Annotated[float | None, typer.Option(
+                    "--reconstruction-weight", help="Weight of a second loss, the GRU state's "
+                    "reconstruction of the teacher's privileged terms (default 0: the actions "
+                    "alone).")] = None,
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
                 stairs_share: StairsShare = None,
@@ -238,6 +242,10 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         if not 0.0 < rollout_std <= 1.0:
             fail(f"--rollout-std {rollout_std}: expected a std above 0, at most 1")
         changes["rollout_std"] = rollout_std
+    if reconstruction_weight is not None:
+        if not 0.0 <= reconstruction_weight <= 10.0:
+            fail(f"--reconstruction-weight {reconstruction_weight}: expected 0 to 10")
+        changes["reconstruction_weight"] = reconstruction_weight
     if changes:
         cfg = replace(cfg, **changes)
     try:

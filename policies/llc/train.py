@@ -20,6 +20,7 @@ from rsl_rl.runners import DistillationRunner, OnPolicyRunner
 
 from policies.checkpoints import CHECKPOINT_DIR, CheckpointError, load_checkpoint, save_checkpoint
 from policies.llc import layout
+from policies.llc.belief import reconstruction_columns
 from policies.llc.config import LLCEnvConfig, known_reward_scales, reward_term_names
 from policies.llc.env import LLCEnv
 from policies.llc.symmetry import log_mirror_error_cheaply
@@ -94,6 +95,9 @@ class StudentTrainConfig:
     # std of the Gaussian noise on the student's actions in DAgger rollouts (DART: wider
     # noise shows the teacher states off the student's path to label); also for a resumed run
     rollout_std: float = 0.05
+    # weight of the belief decoder's loss (policies/llc/belief.py): the GRU state also
+    # reconstructs the teacher's privileged terms; 0 is the paper's loss, the actions alone
+    reconstruction_weight: float = 0.0
     teacher_checkpoint: str = str(CHECKPOINT_DIR / "llc_teacher.pt")
     # Labels on flat ground from this teacher instead (policies/llc/two_teachers.py): one
     # that drives flat ground cheaper, the configured one labelling the rest
@@ -162,8 +166,19 @@ def student_runner_cfg(cfg: StudentTrainConfig, teacher_arch: dict) -> dict:
         "teacher": {"class_name": "MLPModel", **model_kwargs(teacher_arch)},
         "algorithm": {"class_name": "Distillation", "learning_rate": cfg.learning_rate,
                       "gradient_length": cfg.gradient_length,
-                      "num_learning_epochs": cfg.num_learning_epochs, "loss_type": "mse"},
+                      "num_learning_epochs": cfg.num_learning_epochs, "loss_type": "mse",
+                      **belief_decoder(cfg)},
         "logger": "tensorboard", "check_for_nan": True}
+
+
+def belief_decoder(cfg: StudentTrainConfig) -> dict:
+    """The algorithm's settings for the belief decoder; none where its weight is 0."""
+    if cfg.reconstruction_weight <= 0:
+        return {}
+    return {"class_name": "policies.llc.belief:BeliefDistillation",
+            "reconstruction_weight": cfg.reconstruction_weight,
+            "reconstruction_columns": reconstruction_columns(cfg.env.far_scan),
+            "rnn_hidden_dim": cfg.rnn_hidden_dim}
 
 
 def _latest(run_dir: Path) -> Path | None:

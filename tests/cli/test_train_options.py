@@ -40,12 +40,16 @@ def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     assert not (tmp_path / "run").exists() and not (tmp_path / "t.pt").exists()
 
 
-@pytest.mark.parametrize("std", ["0", "1.5"])
-def test_a_student_rollout_std_out_of_range_is_refused(tmp_path, std):
+@pytest.mark.parametrize("args, reason", [
+    (["--rollout-std", "0"], "--rollout-std 0.0: expected a std above 0"),
+    (["--rollout-std", "1.5"], "--rollout-std 1.5: expected a std above 0"),
+    (["--reconstruction-weight", "-1"], "--reconstruction-weight -1.0: expected 0 to 10"),
+])
+def test_bad_student_options_are_refused(tmp_path, args, reason):
     result = CliRunner().invoke(app, ["train", "llc-student", "--run-dir", str(tmp_path / "run"),
-                                      "--out", str(tmp_path / "s.pt"), "--rollout-std", std])
+                                      "--out", str(tmp_path / "s.pt"), *args])
     assert result.exit_code != 0 and result.stdout == ""
-    assert f"error: --rollout-std {float(std)}: expected a std above 0" in result.stderr
+    assert f"error: {reason}" in result.stderr
     assert not (tmp_path / "run").exists() and not (tmp_path / "s.pt").exists()
 
 

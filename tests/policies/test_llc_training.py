@@ -164,6 +164,25 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
         train_student(student_cfg, tmp_path / "r", tmp_path / "r" / "llc_student.pt",
                       new_stage_from=other_teacher)
 
+    # a stage with the belief decoder, from a training state without one: the decoder starts
+    # fresh and lives in the training state only; the exported student keeps its layout
+    belief = replace(student_cfg, iterations=5, reconstruction_weight=1.0)
+    stage4 = tmp_path / "stage4" / "llc_student.pt"
+    assert train_student(belief, tmp_path / "stage4_run", stage4,
+                         new_stage_from=stage2)["iterations"] == 5
+    state = torch.load(training_state_path(stage4), weights_only=False)
+    assert state["decoder_state_dict"]["weight"].shape == (10, student_cfg.rnn_hidden_dim)
+    exported = load_checkpoint(stage4, layout.expected_signature)["state_dict"]
+    assert exported.keys() == went_in.keys()
+    assert LLCPolicy(stage4).act(np.zeros((1, layout.STUDENT_OBS_DIM))).shape == (1, 16)
+    # ... and a sitting that goes on from it resumes the decoder it trained
+    first_decoder = state["decoder_state_dict"]["weight"].clone()
+    assert train_student(replace(belief, iterations=6), tmp_path / "stage4_run",
+                         stage4)["iterations"] == 6
+    state = torch.load(training_state_path(stage4), weights_only=False)
+    moved = (state["decoder_state_dict"]["weight"] - first_decoder).abs().max()
+    assert 0 < moved < 0.01  # one Adam step at 1e-3 from where it was, not a fresh draw
+
 
 def test_a_chunk_is_cut_to_what_is_left_of_the_stage_budget():
     # 6721 s of 7200 spent at 8.5 s per iteration: 479 s left, room for 56 iterations
