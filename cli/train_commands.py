@@ -1,5 +1,5 @@
-"""`citynav train llc-teacher | llc-student | llc-pick`: training with progress, checkpoints and
-resume, and a run's saved checkpoint exported."""
+"""`citynav train llc-teacher | llc-student | llc-pick | llc-tell`: training with progress,
+checkpoints and resume, a run's saved checkpoint exported, and a teacher told a joint friction."""
 
 from dataclasses import replace
 from pathlib import Path
@@ -213,6 +213,10 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "--reconstruction-weight", help="Weight of a second loss, the GRU state's "
                     "reconstruction of the teacher's privileged terms (default 0: the actions "
                     "alone).")] = None,
+                reconstruct: Annotated[str | None, typer.Option(
+                    "--reconstruct", help="The privileged terms the GRU state reconstructs, "
+                    "comma-separated (default actuator_friction,ground_friction,"
+                    "linear_velocity,wheel_contacts).")] = None,
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
                 stairs_share: StairsShare = None,
@@ -246,6 +250,14 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         if not 0.0 <= reconstruction_weight <= 10.0:
             fail(f"--reconstruction-weight {reconstruction_weight}: expected 0 to 10")
         changes["reconstruction_weight"] = reconstruction_weight
+    if reconstruct is not None:
+        from policies.llc.belief import reconstruction_columns
+        terms = tuple(t.strip() for t in reconstruct.split(",") if t.strip())
+        try:
+            reconstruction_columns(cfg.env.far_scan, terms)
+        except ValueError as err:
+            fail(f"--reconstruct {reconstruct}: {err}")
+        changes["reconstruction_terms"] = terms
     if changes:
         cfg = replace(cfg, **changes)
     try:
@@ -274,5 +286,24 @@ def llc_pick(run_dir: Annotated[Path, typer.Argument(
 
     try:
         emit(pick_checkpoint(run_dir, iteration, like, out), as_json)
+    except (CheckpointError, ValueError) as err:
+        fail(str(err))
+
+
+@train_app.command("llc-tell")
+def llc_tell(teacher: Annotated[Path, typer.Argument(help="Teacher checkpoint.")],
+             c1: Annotated[float, typer.Option("--c1", help="Joint friction C1 it is told, "
+                                               "Nms/rad (randomized 0-0.2).")],
+             c2: Annotated[float, typer.Option("--c2", help="Stick friction C2 it is told, Nm "
+                                               "(randomized 0-0.6).")],
+             out: Annotated[Path, typer.Option("--out", help="Where to write the told "
+                                               "teacher (not the teacher).")],
+             as_json: JsonOption = False) -> None:
+    """A teacher told one joint friction for every robot: a behaviour a student can imitate."""
+    from policies.checkpoints import CheckpointError
+    from policies.llc.told import tell_joint_friction
+
+    try:
+        emit(tell_joint_friction(teacher, c1, c2, out), as_json)
     except (CheckpointError, ValueError) as err:
         fail(str(err))

@@ -24,19 +24,36 @@ RECONSTRUCTED_TERMS = ("actuator_friction", "ground_friction", "linear_velocity"
                        "wheel_contacts")
 
 
+def privileged_terms(far_scan: bool = False) -> tuple[str, ...]:
+    """The teacher's terms that the student does not observe: what a decoder may reconstruct."""
+    student = {name for name, _ in layout.group_terms("student", far_scan)}
+    return tuple(name for name, _ in layout.group_terms("teacher", far_scan)
+                 if name not in student)
+
+
 def reconstruction_columns(far_scan: bool = False,
                            terms: tuple[str, ...] = RECONSTRUCTED_TERMS) -> list[int]:
     """Columns of the teacher observation that the decoder reconstructs."""
+    unknown = [t for t in terms if t not in privileged_terms(far_scan)]
+    if unknown or not terms:
+        raise ValueError(f"cannot reconstruct {', '.join(unknown) or 'no terms'}: expected "
+                         f"some of the teacher's privileged terms "
+                         f"({', '.join(privileged_terms(far_scan))})")
     slices = term_slices(layout.group_terms("teacher", far_scan))
     return [i for t in terms for i in range(slices[t].start, slices[t].stop)]
 
 
-def standardized(targets: torch.Tensor, all_targets: torch.Tensor) -> torch.Tensor:
-    """`targets` in units of the rollout's own spread of each column (a constant column: 1),
-    so that a friction in Nm and a contact flag weigh alike."""
+def column_scale(all_targets: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """Mean and spread of each column over a rollout (a constant column: spread 1), so that
+    a friction in Nm and a contact flag weigh alike once standardized."""
     flat = all_targets.reshape(-1, all_targets.shape[-1])
-    std = flat.std(dim=0).clamp_min(1e-6)
-    return (targets - flat.mean(dim=0)) / std
+    return flat.mean(dim=0), flat.std(dim=0).clamp_min(1e-6)
+
+
+def standardized(targets: torch.Tensor, all_targets: torch.Tensor) -> torch.Tensor:
+    """`targets` in units of the rollout's own spread of each column."""
+    mean, std = column_scale(all_targets)
+    return (targets - mean) / std
 
 
 class BeliefDistillation(Distillation):
@@ -45,23 +62,27 @@ class BeliefDistillation(Distillation):
 
     def __init__(self, student, teacher, storage, reconstruction_weight: float = 1.0,
                  reconstruction_columns: list[int] | None = None, rnn_hidden_dim: int = 256,
-                 **kwargs):
+                 decoder_learning_rate: float = 3e-3, **kwargs):
         super().__init__(student, teacher, storage, **kwargs)
         self.reconstruction_weight = reconstruction_weight
         self.columns = torch.as_tensor(reconstruction_columns or [], dtype=torch.long)
         self.decoder = nn.Linear(rnn_hidden_dim, len(self.columns)).to(self.device)
+        # faster than the student: at the student's 3e-4 a fresh decoder took ~100 iterations
+        # to read what the state already holds, and meanwhile sent the GRU its noise
         self.decoder_optimizer = torch.optim.Adam(self.decoder.parameters(),
-                                                  lr=self.learning_rate)
+                                                  lr=decoder_learning_rate)
 
     def reconstruction_loss(self, hidden: torch.Tensor, teacher_obs: torch.Tensor,
-                            all_teacher_obs: torch.Tensor) -> torch.Tensor:
-        target = standardized(teacher_obs[..., self.columns], all_teacher_obs[..., self.columns])
+                            scale: tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
+        """MSE of the decoder's reading against the terms, standardized by `scale`."""
+        mean, std = scale
+        target = (teacher_obs[..., self.columns] - mean) / std
         return nn.functional.mse_loss(self.decoder(hidden), target)
 
     def update(self) -> dict[str, float]:
         # as Distillation.update (rsl-rl-lib 5), with the reconstruction term added per step
         self.num_updates += 1
-        all_teacher_obs = self.storage.observations["teacher"]
+        scale = column_scale(self.storage.observations["teacher"][..., self.columns])
         behavior_sum = reconstruction_sum = 0.0
         loss, count = 0, 0
         for _ in range(self.num_learning_epochs):
@@ -74,7 +95,7 @@ class BeliefDistillation(Distillation):
                 # done below zeroes the state in place
                 hidden = self.student.get_hidden_state()[-1].clone()
                 reconstruction = self.reconstruction_loss(
-                    hidden, batch.observations["teacher"], all_teacher_obs)
+                    hidden, batch.observations["teacher"], scale)
                 loss = loss + behavior + self.reconstruction_weight * reconstruction
                 behavior_sum += behavior.item()
                 reconstruction_sum += reconstruction.item()
@@ -103,8 +124,10 @@ class BeliefDistillation(Distillation):
 
     def load(self, loaded_dict: dict, load_cfg: dict | None, strict: bool) -> bool:
         # a training state without a decoder (a student distilled without it) starts a fresh one
+        # and so does one whose decoder read other terms
         iteration = super().load(loaded_dict, load_cfg, strict)
-        if "decoder_state_dict" in loaded_dict:
+        saved = loaded_dict.get("decoder_state_dict")
+        if saved is not None and saved["weight"].shape == self.decoder.weight.shape:
             self.decoder.load_state_dict(loaded_dict["decoder_state_dict"])
             self.decoder_optimizer.load_state_dict(loaded_dict["decoder_optimizer_state_dict"])
         return iteration

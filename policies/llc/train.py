@@ -20,7 +20,7 @@ from rsl_rl.runners import DistillationRunner, OnPolicyRunner
 
 from policies.checkpoints import CHECKPOINT_DIR, CheckpointError, load_checkpoint, save_checkpoint
 from policies.llc import layout
-from policies.llc.belief import reconstruction_columns
+from policies.llc.belief import RECONSTRUCTED_TERMS, reconstruction_columns
 from policies.llc.config import LLCEnvConfig, known_reward_scales, reward_term_names
 from policies.llc.env import LLCEnv
 from policies.llc.symmetry import log_mirror_error_cheaply
@@ -98,6 +98,9 @@ class StudentTrainConfig:
     # weight of the belief decoder's loss (policies/llc/belief.py): the GRU state also
     # reconstructs the teacher's privileged terms; 0 is the paper's loss, the actions alone
     reconstruction_weight: float = 0.0
+    # ... and the privileged terms it reconstructs (policies/llc/belief.py)
+    reconstruction_terms: tuple[str, ...] = RECONSTRUCTED_TERMS
+    reconstruction_learning_rate: float = 3e-3  # the decoder's Adam
     teacher_checkpoint: str = str(CHECKPOINT_DIR / "llc_teacher.pt")
     # Labels on flat ground from this teacher instead (policies/llc/two_teachers.py): one
     # that drives flat ground cheaper, the configured one labelling the rest
@@ -177,8 +180,10 @@ def belief_decoder(cfg: StudentTrainConfig) -> dict:
         return {}
     return {"class_name": "policies.llc.belief:BeliefDistillation",
             "reconstruction_weight": cfg.reconstruction_weight,
-            "reconstruction_columns": reconstruction_columns(cfg.env.far_scan),
-            "rnn_hidden_dim": cfg.rnn_hidden_dim}
+            "reconstruction_columns": reconstruction_columns(cfg.env.far_scan,
+                                                             tuple(cfg.reconstruction_terms)),
+            "rnn_hidden_dim": cfg.rnn_hidden_dim,
+            "decoder_learning_rate": cfg.reconstruction_learning_rate}
 
 
 def _latest(run_dir: Path) -> Path | None:

@@ -44,6 +44,9 @@ def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     (["--rollout-std", "0"], "--rollout-std 0.0: expected a std above 0"),
     (["--rollout-std", "1.5"], "--rollout-std 1.5: expected a std above 0"),
     (["--reconstruction-weight", "-1"], "--reconstruction-weight -1.0: expected 0 to 10"),
+    (["--reconstruct", "actuator_friction,heights"],
+     "--reconstruct actuator_friction,heights: cannot reconstruct heights"),
+    (["--reconstruct", ","], "--reconstruct ,: cannot reconstruct no terms"),
 ])
 def test_bad_student_options_are_refused(tmp_path, args, reason):
     result = CliRunner().invoke(app, ["train", "llc-student", "--run-dir", str(tmp_path / "run"),

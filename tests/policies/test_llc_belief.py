@@ -1,9 +1,15 @@
 """The belief decoder's loss (policies/llc/belief.py), by hand."""
 
+import pytest
 import torch
 
 from policies.llc import layout
-from policies.llc.belief import BeliefDistillation, reconstruction_columns, standardized
+from policies.llc.belief import (
+    BeliefDistillation,
+    column_scale,
+    reconstruction_columns,
+    standardized,
+)
 from policies.llc.widen import term_slices
 
 
@@ -15,6 +21,14 @@ def test_the_decoder_reads_the_privileged_terms_of_the_teacher_observation():
                            slices["actuator_friction"].start + 1,
                            slices["ground_friction"].start]
     assert len(columns) == 2 + 1 + 3 + 4 and len(set(columns)) == len(columns)
+    # the joint friction alone: C1 and C2
+    assert reconstruction_columns(terms=("actuator_friction",)) == columns[:2]
+
+
+def test_only_privileged_terms_can_be_reconstructed():
+    # the student observes its joint positions itself: nothing to reconstruct
+    with pytest.raises(ValueError, match="cannot reconstruct leg_joint_positions"):
+        reconstruction_columns(terms=("actuator_friction", "leg_joint_positions"))
 
 
 def test_targets_are_standardized_by_the_rollouts_spread():
@@ -38,7 +52,7 @@ def test_reconstruction_loss_by_hand():
         alg.decoder.bias[:] = 0.5
     hidden = torch.tensor([[1.0, 0.0], [0.0, 1.0]])  # decoder reads 1.5 and -0.5
     obs = torch.tensor([[9.0, 1.0], [9.0, 3.0]])  # column 1: mean 2, std 2 ** 0.5
-    loss = BeliefDistillation.reconstruction_loss(alg, hidden, obs, obs)
+    loss = BeliefDistillation.reconstruction_loss(alg, hidden, obs, column_scale(obs[:, 1:]))
     target = torch.tensor([-1.0, 1.0]) / 2 ** 0.5
     expected = ((1.5 - target[0]) ** 2 + (-0.5 - target[1]) ** 2) / 2
     assert torch.isclose(loss, expected)

@@ -181,7 +181,14 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
                          stage4)["iterations"] == 6
     state = torch.load(training_state_path(stage4), weights_only=False)
     moved = (state["decoder_state_dict"]["weight"] - first_decoder).abs().max()
-    assert 0 < moved < 0.01  # one Adam step at 1e-3 from where it was, not a fresh draw
+    assert 0 < moved < 0.01  # a step of the decoder's Adam (3e-3) from it, not a fresh draw
+    # a stage on from it that reconstructs the joint friction alone starts a decoder of two rows
+    friction = replace(belief, iterations=7, reconstruction_terms=("actuator_friction",))
+    stage5 = tmp_path / "stage5" / "llc_student.pt"
+    assert train_student(friction, tmp_path / "stage5_run", stage5,
+                         new_stage_from=stage4)["iterations"] == 7
+    state = torch.load(training_state_path(stage5), weights_only=False)
+    assert state["decoder_state_dict"]["weight"].shape == (2, student_cfg.rnn_hidden_dim)
 
 
 def test_a_chunk_is_cut_to_what_is_left_of_the_stage_budget():

@@ -1,0 +1,62 @@
+"""`citynav train llc-tell`: a teacher checkpoint told a fixed joint friction (C1, C2).
+
+The teacher observes each robot's joint friction; the student cannot (a probe finds little
+of it in the GRU state, thirty-sixth and thirty-seventh sittings, docs/llc.md), so DAgger
+teaches it the mean of the teacher's behaviours over the frictions it cannot tell apart, and
+its COT gap to the teacher lies in the stiff-jointed robots. The teacher told one friction
+for every robot acts the same whatever the robot's: a behaviour that the student can imitate
+exactly. Told stiff joints, the committed teacher also drives cheaper on every robot (it
+keeps its legs still), which is what a student distilled from it should inherit.
+
+The telling is exact weight surgery: the two observation columns enter the MLP only through
+the first layer, after the observation normalizer, so their weights are folded into that
+layer's bias at the told value and then zeroed. The checkpoint keeps the teacher's
+architecture and layout, and everything that loads a teacher loads it.
+"""
+
+import json
+from pathlib import Path
+
+import torch
+
+from policies.checkpoints import CheckpointError, load_checkpoint, save_checkpoint
+from policies.llc import layout
+from policies.llc.widen import term_slices
+
+FIRST_LAYER = "mlp.0"
+NORMALIZER_EPS = 1e-2  # rsl-rl's EmpiricalNormalization: (x - mean) / (std + eps)
+
+
+def told_state_dict(state_dict: dict, columns: slice, values: torch.Tensor) -> dict:
+    """The teacher's weights with the observation `columns` fixed at `values` (raw units)."""
+    out = {k: v.clone() for k, v in state_dict.items()}
+    mean = out["obs_normalizer._mean"][0, columns]
+    std = out["obs_normalizer._std"][0, columns]
+    weight, bias = out[f"{FIRST_LAYER}.weight"], out[f"{FIRST_LAYER}.bias"]
+    bias += weight[:, columns] @ ((values - mean) / (std + NORMALIZER_EPS))
+    weight[:, columns] = 0.0
+    return out
+
+
+def tell_joint_friction(teacher: Path, c1: float, c2: float, out: Path) -> dict:
+    """Write `out` (+ .json): `teacher` told C1 = `c1` Nms/rad and C2 = `c2` Nm."""
+    teacher, out = Path(teacher), Path(out)
+    if out.resolve() == teacher.resolve():
+        raise ValueError(f"--out {out}: that is the teacher; it would be overwritten")
+    if not (0.0 <= c1 <= 1.0 and 0.0 <= c2 <= 5.0):
+        raise ValueError(f"C1 {c1}, C2 {c2}: expected 0..1 Nms/rad and 0..5 Nm")
+    payload = load_checkpoint(teacher, layout.expected_signature)
+    arch = payload["architecture"]
+    if arch.get("obs_group") != "teacher":
+        raise CheckpointError(f"{teacher}: not a teacher checkpoint (its group is "
+                              f"{arch.get('obs_group')!r})")
+    columns = term_slices(layout.group_terms("teacher", layout.far_scan_of(payload["layout"])))[
+        "actuator_friction"]
+    weights = told_state_dict(payload["state_dict"], columns, torch.tensor([c1, c2]))
+    meta_path = teacher.with_suffix(".json")
+    meta = json.loads(meta_path.read_text()) if meta_path.is_file() else {}
+    told = {"teacher": str(teacher), "c1_nms_per_rad": c1, "c2_nm": c2,
+            "command": f"citynav train llc-tell {teacher} --c1 {c1} --c2 {c2} --out {out}"}
+    meta = {k: v for k, v in meta.items() if k not in ("architecture", "layout", "code_version")}
+    save_checkpoint(out, weights, arch, payload["layout"], {**meta, "told_joint_friction": told})
+    return {"out": str(out), **told}
