@@ -67,8 +67,8 @@ class BeliefDistillation(Distillation):
         self.reconstruction_weight = reconstruction_weight
         self.columns = torch.as_tensor(reconstruction_columns or [], dtype=torch.long)
         self.decoder = nn.Linear(rnn_hidden_dim, len(self.columns)).to(self.device)
-        # faster than the student: at the student's 3e-4 a fresh decoder took ~100 iterations
-        # to read what the state already holds, and meanwhile sent the GRU its noise
+        # faster than the student, so that a fresh linear readout follows the state (it gets
+        # only a few Adam steps an iteration) rather than send the GRU its noise
         self.decoder_optimizer = torch.optim.Adam(self.decoder.parameters(),
                                                   lr=decoder_learning_rate)
 
