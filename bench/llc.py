@@ -44,6 +44,8 @@ from sim.robot import constants as rc
 HELD_OUT_TERRAIN_SEED = 9001
 FLAT_START_LEVEL = 2  # flat-ground rollouts start at y = 20 m, 60 m below the column's end
 FLAT_COLUMN_END = TILE  # x (m): the flat column (TYPES[0]) ends, the bumpy one begins
+# the fall-rate rollout: episodes of one random command each, and its section of the seed
+MIXED_EPISODES, MIXED_SECONDS, MIXED_SECTION = 100, 20.0, 2
 
 
 def command_grid() -> np.ndarray:
@@ -51,11 +53,31 @@ def command_grid() -> np.ndarray:
     return np.array([(a, b, c) for a in vx for b in vy for c in wz])
 
 
+def bench_env(policy: LLCPolicy, n: int, seed: int) -> LLCEnv:
+    """The bench's environment for `policy`: the held-out terrain, robots drawn from `seed`,
+    no command resampling, at the twin's 400 Hz whatever rate the policy was trained at,
+    through the policy's own gait prior and height scan."""
+    return LLCEnv(LLCEnvConfig(num_envs=n, terrain_seed=HELD_OUT_TERRAIN_SEED, seed=seed,
+                               resample_probability=0.0, physics_dt=rc.PHYSICS_DT,
+                               gait_lateral_lift=policy.lateral_lift, far_scan=policy.far_scan))
+
+
+def mixed_tiles(episodes: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """(types, levels) of the fall-rate rollout's start tiles: every type, levels 0-4, the
+    same for every seed and policy (the first `episodes` of the n robots are scored)."""
+    rng = np.random.default_rng(0)
+    return (np.resize(rng.integers(0, len(TYPES), episodes), n),
+            np.resize(rng.integers(0, 5, episodes), n))
+
+
 def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, commands,
-            seed: list[int], yaws: np.ndarray | None = None, flat_only: bool = False) -> dict:
+            seed: list[int], yaws: np.ndarray | None = None, flat_only: bool = False,
+            labeller: LLCPolicy | None = None) -> dict:
     """Run every robot once on its tile; `followed` (steps, n) marks the samples logged
     before its first fall or before it left the terrain (or, with `flat_only`, the flat
-    column), so figures are taken over those only.
+    column), so figures are taken over those only. With a `labeller` (the student's
+    teacher), `label_error` (steps, n) is the mean squared difference of the policy's
+    actions from the labeller's on the same states, as DAgger scores them.
 
     Each rollout draws its robots from its own `seed`: until the twelfth sitting they came
     from where the previous rollout had left the generator, which depends on the policy (a
@@ -72,6 +94,9 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
     env.evaluate(types, levels, commands, seed, yaws)
     first_commands = env.commands.copy()  # drawn by `evaluate` where `commands` is None
     policy.reset()
+    if labeller is not None:
+        labeller.reset()
+    label_error = np.zeros((steps, n))
     wheel_friction = env.actuators.c1[:, -1].copy(), env.actuators.c2[:, -1].copy()
     a = env.index.base_qpos_adr
     start = env.qpos[:, a:a + 2].copy()
@@ -88,6 +113,8 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
     for k in range(steps):
         before = env.qpos[:, a:a + 2].copy()
         actions = policy.act(obs[policy.group].numpy())
+        if labeller is not None:
+            label_error[k] = ((actions - labeller.act(obs[labeller.group].numpy())) ** 2).mean(1)
         obs, rew, done, extras = env.step(torch.as_tensor(actions, dtype=torch.float32))
         done, reward[k] = done.numpy(), rew.numpy()
         s = env._state()
@@ -110,7 +137,7 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
             "reward": reward, "contact": contact, "fell_at": fell_at, "fell_xy": fell_xy,
             "fell_causes": fell_causes, "travelled": travelled,
             "steps": steps, "followed": followed, "wheel_friction": wheel_friction,
-            "commands": first_commands}
+            "commands": first_commands, "label_error": label_error}
 
 
 def flat_headings(commands: np.ndarray) -> np.ndarray:
@@ -301,11 +328,7 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     if teacher is not None and teacher.far_scan != policy.far_scan:
         raise CheckpointError(f"{folder}: one of the student and the teacher has the far scan "
                               f"and the other not: not a student and its teacher")
-    # evaluated at the twin's 400 Hz, whatever rate the policy was trained at, through the
-    # policy's own gait prior and height scan
-    env = LLCEnv(LLCEnvConfig(num_envs=n, terrain_seed=HELD_OUT_TERRAIN_SEED, seed=seed,
-                              resample_probability=0.0, physics_dt=rc.PHYSICS_DT,
-                              gait_lateral_lift=policy.lateral_lift, far_scan=policy.far_scan))
+    env = bench_env(policy, n, seed)
     grid = command_grid()
     commands = np.resize(grid, (n, 3))
     # every flat-ground rollout runs on the flat column, headed to stay on it
@@ -364,15 +387,13 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     result["cruise_followed"] = round(float(cruise["followed"].mean()), 3)
     result["wheel_contact_ratio_flat"] = _mean_figure(cruise["contact"].mean(axis=2), cruising, 3)
 
-    episodes = 20 if quick else 100
-    rng = np.random.default_rng(0)
-    mixed_types = np.resize(rng.integers(0, len(TYPES), episodes), n)
-    mixed_levels = np.resize(rng.integers(0, 5, episodes), n)
+    episodes = 20 if quick else MIXED_EPISODES
+    mixed_types, mixed_levels = mixed_tiles(episodes, n)
     # commands from the full training distribution (the env starts its command curriculum
     # at half the ranges; until the fourth sitting the bench sampled those)
     env.command_scale = 1.0
-    mixed = rollout(env, policy, 10.0 if quick else 20.0, mixed_types, mixed_levels, None,
-                    [seed, 2])
+    mixed = rollout(env, policy, 10.0 if quick else MIXED_SECONDS, mixed_types, mixed_levels,
+                    None, [seed, MIXED_SECTION])
     fell = mixed["fell_at"][:episodes] < mixed["steps"]
     result["fall_rate"] = round(float(fell.mean()), 3)
     result["fall_rate_episodes"] = episodes

@@ -60,6 +60,27 @@ def bench_llc(quick: QuickOption = False, as_json: JsonOption = False,
         fail(str(err))
 
 
+@bench_app.command("llc-falls")
+def bench_llc_falls(as_json: JsonOption = False,
+                    seed: int = typer.Option(1, help="Seed of `bench llc` whose fall-rate "
+                                             "rollout is replayed."),
+                    checkpoints: Path | None = typer.Option(
+                        None, "--checkpoints", help="Folder of llc_student.pt (and "
+                        "llc_teacher.pt; default: the committed ones)."),
+                    teacher: Path | None = typer.Option(
+                        None, "--teacher", help="The student's teacher checkpoint (default: "
+                        "llc_teacher.pt beside the student).")) -> None:
+    """The student's falls beside its teacher's on the same robots, and how far it strays
+    from its teacher's actions before them."""
+    from bench.llc_falls import run_llc_falls_bench
+    from policies.checkpoints import CheckpointError
+
+    try:
+        emit(run_llc_falls_bench(seed, checkpoints, teacher), as_json)
+    except CheckpointError as err:
+        fail(str(err))
+
+
 @bench_app.command("llc-run")
 def bench_llc_run(run_dir: Path = typer.Argument(..., help="Folder of a teacher or student "
                                                  "training run (its model_N.pt)."),

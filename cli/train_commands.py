@@ -217,6 +217,12 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "--reconstruct", help="The privileged terms the GRU state reconstructs, "
                     "comma-separated (default actuator_friction,ground_friction,"
                     "linear_velocity,wheel_contacts).")] = None,
+                fall_weight: Annotated[float | None, typer.Option(
+                    "--fall-weight", help="Extra weight of a robot's samples before its own "
+                    "falls in the action loss (default 0: every sample alike).")] = None,
+                fall_horizon: Annotated[float | None, typer.Option(
+                    "--fall-horizon", help="Seconds before a fall that --fall-weight weighs "
+                    "(default 0.5; a rollout is 0.48 s).")] = None,
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
                 stairs_share: StairsShare = None,
@@ -250,6 +256,14 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         if not 0.0 <= reconstruction_weight <= 10.0:
             fail(f"--reconstruction-weight {reconstruction_weight}: expected 0 to 10")
         changes["reconstruction_weight"] = reconstruction_weight
+    if fall_weight is not None:
+        if not 0.0 <= fall_weight <= 100.0:
+            fail(f"--fall-weight {fall_weight}: expected 0 to 100")
+        changes["fall_weight"] = fall_weight
+    if fall_horizon is not None:
+        if not 0.02 <= fall_horizon <= 10.0:
+            fail(f"--fall-horizon {fall_horizon}: expected 0.02 to 10 s")
+        changes["fall_horizon_s"] = fall_horizon
     if reconstruct is not None:
         from policies.llc.belief import reconstruction_columns
         terms = tuple(t.strip() for t in reconstruct.split(",") if t.strip())

@@ -24,6 +24,7 @@ from policies.llc.belief import RECONSTRUCTED_TERMS, reconstruction_columns
 from policies.llc.config import LLCEnvConfig, known_reward_scales, reward_term_names
 from policies.llc.env import LLCEnv
 from policies.llc.symmetry import log_mirror_error_cheaply
+from sim.robot import constants as rc
 
 log = logging.getLogger(__name__)
 
@@ -101,6 +102,10 @@ class StudentTrainConfig:
     # ... and the privileged terms it reconstructs (policies/llc/belief.py)
     reconstruction_terms: tuple[str, ...] = RECONSTRUCTED_TERMS
     reconstruction_learning_rate: float = 3e-3  # the decoder's Adam
+    # extra weight of a robot's samples in the last fall_horizon_s before its own fall
+    # (policies/llc/distillation.py); 0 is the paper's loss, every sample alike
+    fall_weight: float = 0.0
+    fall_horizon_s: float = 0.5
     teacher_checkpoint: str = str(CHECKPOINT_DIR / "llc_teacher.pt")
     # Labels on flat ground from this teacher instead (policies/llc/two_teachers.py): one
     # that drives flat ground cheaper, the configured one labelling the rest
@@ -170,20 +175,24 @@ def student_runner_cfg(cfg: StudentTrainConfig, teacher_arch: dict) -> dict:
         "algorithm": {"class_name": "Distillation", "learning_rate": cfg.learning_rate,
                       "gradient_length": cfg.gradient_length,
                       "num_learning_epochs": cfg.num_learning_epochs, "loss_type": "mse",
-                      **belief_decoder(cfg)},
+                      **student_algorithm(cfg)},
         "logger": "tensorboard", "check_for_nan": True}
 
 
-def belief_decoder(cfg: StudentTrainConfig) -> dict:
-    """The algorithm's settings for the belief decoder; none where its weight is 0."""
-    if cfg.reconstruction_weight <= 0:
+def student_algorithm(cfg: StudentTrainConfig) -> dict:
+    """The algorithm's settings for the belief decoder and the fall weighting
+    (policies/llc/distillation.py); none, rsl-rl's Distillation, where both are off."""
+    if cfg.reconstruction_weight <= 0 and cfg.fall_weight <= 0:
         return {}
-    return {"class_name": "policies.llc.belief:BeliefDistillation",
-            "reconstruction_weight": cfg.reconstruction_weight,
-            "reconstruction_columns": reconstruction_columns(cfg.env.far_scan,
-                                                             tuple(cfg.reconstruction_terms)),
-            "rnn_hidden_dim": cfg.rnn_hidden_dim,
-            "decoder_learning_rate": cfg.reconstruction_learning_rate}
+    decoder = {} if cfg.reconstruction_weight <= 0 else {
+        "reconstruction_weight": cfg.reconstruction_weight,
+        "reconstruction_columns": reconstruction_columns(cfg.env.far_scan,
+                                                         tuple(cfg.reconstruction_terms)),
+        "rnn_hidden_dim": cfg.rnn_hidden_dim,
+        "decoder_learning_rate": cfg.reconstruction_learning_rate}
+    return {"class_name": "policies.llc.distillation:StudentDistillation", **decoder,
+            "fall_weight": cfg.fall_weight,
+            "fall_horizon": max(1, round(cfg.fall_horizon_s / rc.LLC_DT))}
 
 
 def _latest(run_dir: Path) -> Path | None:

@@ -22,6 +22,7 @@ from bench.llc import (
     wheel_friction_cot,
     wilson_interval,
 )
+from bench.llc_falls import error_before_falls, fall_overlap
 from policies.llc.terrain import BORDER, LEVELS, TILE, TYPES
 from sim.robot import constants as rc
 
@@ -210,3 +211,23 @@ def test_wilson_interval_of_a_fall_rate():
     # no fall in 100 episodes does not show a 2 % target met: the interval reaches 3.7 %
     lo, hi = wilson_interval(0, 100)
     assert lo == 0.0 and hi == pytest.approx(0.037, abs=1e-3)
+
+
+def test_falls_are_split_into_shared_and_each_policys_own():
+    student = np.array([True, True, False, False])
+    teacher = np.array([True, False, True, False])
+    assert fall_overlap(student, teacher) == {"shared": [0], "student_only": [1],
+                                              "teacher_only": [2]}
+
+
+def test_the_label_error_is_averaged_over_windows_before_each_fall():
+    # robot 0 falls at step 30, robot 1 at step 3; error = the step index for robot 0, 1 for
+    # robot 1. Window (0.1, 0) s: steps 26..30 of robot 0 (mean 28) and 0..3 of robot 1.
+    steps = 40
+    error = np.stack([np.arange(steps, dtype=float), np.ones(steps)], axis=1)
+    fell_at = np.array([30, 3])
+    last, before = error_before_falls(error, fell_at, [0, 1], ((0.1, 0.0), (0.5, 0.1)))
+    assert last == pytest.approx((26 + 27 + 28 + 29 + 30 + 4 * 1) / 9)
+    # (0.5, 0.1) s: steps 6..25 of robot 0 (mean 15.5); robot 1 has none before its start
+    assert before == pytest.approx(15.5)
+    assert error_before_falls(error, fell_at, [], ((0.1, 0.0),)) == [None]

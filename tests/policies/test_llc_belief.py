@@ -1,15 +1,11 @@
-"""The belief decoder's loss (policies/llc/belief.py), by hand."""
+"""The belief decoder's targets and loss (policies/llc/belief.py, distillation.py), by hand."""
 
 import pytest
 import torch
 
 from policies.llc import layout
-from policies.llc.belief import (
-    BeliefDistillation,
-    column_scale,
-    reconstruction_columns,
-    standardized,
-)
+from policies.llc.belief import column_scale, reconstruction_columns, standardized
+from policies.llc.distillation import StudentDistillation
 from policies.llc.widen import term_slices
 
 
@@ -52,7 +48,7 @@ def test_reconstruction_loss_by_hand():
         alg.decoder.bias[:] = 0.5
     hidden = torch.tensor([[1.0, 0.0], [0.0, 1.0]])  # decoder reads 1.5 and -0.5
     obs = torch.tensor([[9.0, 1.0], [9.0, 3.0]])  # column 1: mean 2, std 2 ** 0.5
-    loss = BeliefDistillation.reconstruction_loss(alg, hidden, obs, column_scale(obs[:, 1:]))
+    loss = StudentDistillation.reconstruction_loss(alg, hidden, obs, column_scale(obs[:, 1:]))
     target = torch.tensor([-1.0, 1.0]) / 2 ** 0.5
     expected = ((1.5 - target[0]) ** 2 + (-0.5 - target[1]) ** 2) / 2
     assert torch.isclose(loss, expected)
