@@ -5,8 +5,8 @@
 - Fall weighting: the samples of a robot in the last `fall_horizon` steps before its own
   fall weigh 1 + `fall_weight` in the action loss. About half the committed student's bench
   falls are robots its teacher keeps up (thirty-eighth sitting, docs/llc.md), and its
-  imitation error over the half second before them is 2-5 times its mean; those samples are
-  a few in a thousand of a rollout, so the plain mean hardly asks for them.
+  imitation error over the half second before them is 7-12 times its mean; those samples
+  are about one in a thousand of a rollout, so the plain mean hardly asks for them.
 With both at 0 the update is Distillation's (rsl-rl-lib 5): the paper's loss, the actions
 alone.
 
