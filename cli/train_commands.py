@@ -222,7 +222,7 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "falls in the action loss (default 0: every sample alike).")] = None,
                 fall_horizon: Annotated[float | None, typer.Option(
                     "--fall-horizon", help="Seconds before a fall that --fall-weight weighs "
-                    "(default 0.5; a rollout is 0.48 s).")] = None,
+                    "(default 0.5; the look-ahead ends with the rollout, 0.48 s).")] = None,
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
                 stairs_share: StairsShare = None,
