@@ -252,18 +252,14 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         if not 0.0 < rollout_std <= 1.0:
             fail(f"--rollout-std {rollout_std}: expected a std above 0, at most 1")
         changes["rollout_std"] = rollout_std
-    if reconstruction_weight is not None:
-        if not 0.0 <= reconstruction_weight <= 10.0:
-            fail(f"--reconstruction-weight {reconstruction_weight}: expected 0 to 10")
-        changes["reconstruction_weight"] = reconstruction_weight
-    if fall_weight is not None:
-        if not 0.0 <= fall_weight <= 100.0:
-            fail(f"--fall-weight {fall_weight}: expected 0 to 100")
-        changes["fall_weight"] = fall_weight
-    if fall_horizon is not None:
-        if not 0.02 <= fall_horizon <= 10.0:
-            fail(f"--fall-horizon {fall_horizon}: expected 0.02 to 10 s")
-        changes["fall_horizon_s"] = fall_horizon
+    for field, flag, value, low, high, unit in (
+            ("reconstruction_weight", "--reconstruction-weight", reconstruction_weight, 0, 10, ""),
+            ("fall_weight", "--fall-weight", fall_weight, 0, 100, ""),
+            ("fall_horizon_s", "--fall-horizon", fall_horizon, 0.02, 10, " s")):
+        if value is not None:
+            if not low <= value <= high:
+                fail(f"{flag} {value}: expected {low:g} to {high:g}{unit}")
+            changes[field] = value
     if reconstruct is not None:
         from policies.llc.belief import reconstruction_columns
         terms = tuple(t.strip() for t in reconstruct.split(",") if t.strip())
