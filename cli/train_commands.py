@@ -1,5 +1,6 @@
-"""`citynav train llc-teacher | llc-student | llc-pick | llc-tell`: training with progress,
-checkpoints and resume, a run's saved checkpoint exported, and a teacher told a joint friction."""
+"""`citynav train llc-teacher | llc-student | llc-finetune | llc-pick | llc-tell`: training with
+progress, checkpoints and resume, a run's saved checkpoint exported, and a teacher told a joint
+friction."""
 
 from dataclasses import replace
 from pathlib import Path
@@ -274,6 +275,63 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         summary = train_student(cfg, run_dir or RUNS / "llc_student", out, resume=not fresh,
                                 new_stage_from=new_stage_from,
                                 given=given_settings({}, lateral_share))
+    except CheckpointError as err:
+        fail(str(err))
+    emit(summary, as_json)
+
+
+@train_app.command("llc-finetune")
+def llc_finetune(student: Annotated[Path, typer.Argument(help="Student checkpoint to train on.")],
+                 iterations: Iterations = None, num_envs: Envs = 512, max_hours: Hours = 2.0,
+                 run_dir: RunDir = None, out: Out = None, fresh: Fresh = False,
+                 critic_teacher: Annotated[Path | None, typer.Option(
+                     "--critic-teacher", help="PPO teacher whose critic (its training state) "
+                     "and reward scales the stage takes (default the committed teacher).")] = None,
+                 learning_rate: Annotated[float | None, typer.Option(
+                     "--learning-rate", help="Adam's first rate; PPO's adaptive schedule "
+                     "moves it (default 1e-4).")] = None,
+                 learning_epochs: LearningEpochs = None,
+                 std_scale: Annotated[float | None, typer.Option(
+                     "--std-scale", help="Action std: the teacher's held std times this "
+                     "(above 0, at most 2; default 1).")] = None,
+                 lateral_share: LateralShare = None,
+                 flat_share: FlatShare = None,
+                 stairs_share: StairsShare = None,
+                 as_json: JsonOption = False) -> None:
+    """PPO on the distilled student, on its own noisy observations, with the teacher's critic."""
+    from policies.checkpoints import CheckpointError
+    from policies.llc.finetune import FinetuneConfig, finetune_student
+    from policies.llc.train import with_overrides
+
+    cfg = with_overrides(FinetuneConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
+    try:
+        cfg = with_terrain_shares(with_lateral_share(cfg, lateral_share), flat_share,
+                                  stairs_share)
+    except ValueError as err:
+        fail(str(err))
+    changes = {}
+    if iterations is not None:
+        changes["iterations"] = iterations
+    if critic_teacher is not None:
+        changes["critic_teacher_checkpoint"] = str(critic_teacher)
+    if learning_rate is not None:
+        if not 0.0 < learning_rate <= 1e-2:
+            fail(f"--learning-rate {learning_rate}: expected above 0, at most 0.01")
+        changes["learning_rate"] = learning_rate
+    if learning_epochs is not None:
+        changes["num_learning_epochs"] = learning_epochs
+    if std_scale is not None:
+        if not 0.0 < std_scale <= 2.0:
+            fail(f"--std-scale {std_scale}: expected a factor above 0, at most 2")
+        changes["std_scale"] = std_scale
+    if changes:
+        cfg = replace(cfg, **changes)
+    out = out or RUNS / "llc_finetune" / "llc_student.pt"
+    if out.resolve() == student.resolve():
+        fail(f"--out {out}: the stage starts from it; write the result elsewhere")
+    try:
+        summary = finetune_student(cfg, student, run_dir or RUNS / "llc_finetune", out,
+                                   resume=not fresh, given=given_settings({}, lateral_share))
     except CheckpointError as err:
         fail(str(err))
     emit(summary, as_json)

@@ -195,7 +195,7 @@ def student_algorithm(cfg: StudentTrainConfig) -> dict:
             "fall_horizon": max(1, round(cfg.fall_horizon_s / rc.LLC_DT))}
 
 
-def _latest(run_dir: Path) -> Path | None:
+def latest_run_checkpoint(run_dir: Path) -> Path | None:
     runs = glob.glob(str(run_dir / "model_*.pt"))
     return Path(max(runs, key=lambda p: int(re.findall(r"(\d+)\.pt$", p)[0]))) if runs else None
 
@@ -204,7 +204,7 @@ def set_aside_earlier_run(run_dir: Path) -> Path | None:
     """A fresh run must neither resume from nor mix its checkpoints with an earlier run in the
     same folder (the next resume would pick the highest-numbered one, whichever run it is
     from): the folder is renamed, nothing deleted, and the new run starts in an empty one."""
-    if _latest(run_dir) is None:
+    if latest_run_checkpoint(run_dir) is None:
         return None
     aside = run_dir.with_name(f"{run_dir.name}-{time.strftime('%Y%m%d-%H%M%S')}")
     run_dir.rename(aside)
@@ -212,11 +212,11 @@ def set_aside_earlier_run(run_dir: Path) -> Path | None:
     return aside
 
 
-def _command_line() -> str:
+def command_line() -> str:
     return " ".join(shlex.quote(a) for a in [Path(sys.argv[0]).name, *sys.argv[1:]])
 
 
-def _metadata(checkpoint: Path) -> dict:
+def checkpoint_metadata(checkpoint: Path) -> dict:
     meta = checkpoint.with_suffix(".json")
     return json.loads(meta.read_text()) if meta.is_file() else {}
 
@@ -224,7 +224,7 @@ def _metadata(checkpoint: Path) -> dict:
 def _earlier_sittings(out: Path) -> list[dict]:
     """The commands that trained the checkpoint being resumed, from its metadata, so that the
     exported metadata lists every sitting and not only the last one."""
-    return _metadata(out).get("sittings", [])
+    return checkpoint_metadata(out).get("sittings", [])
 
 
 def training_state_path(out: Path) -> Path:
@@ -273,16 +273,16 @@ def _on_all_cores(update):
     return wrapped
 
 
-def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
-           seed: tuple[Path, Path] | None = None, after_resume=None,
-           sitting: dict | None = None, seed_starts_a_stage: bool = False) -> dict:
+def train_in_chunks(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
+                    seed: tuple[Path, Path] | None = None, after_resume=None,
+                    sitting: dict | None = None, seed_starts_a_stage: bool = False) -> dict:
     """Chunks of `save_interval` iterations until done or out of wall-clock; export each.
     `seed` (training state, policy checkpoint) starts a run that has nothing to resume from,
     going on with its stage or, `seed_starts_a_stage`, starting a new one (whose wall-clock
     budget starts at zero); `after_resume(runner)` runs once a saved state is loaded;
     `sitting` goes into this sitting's entry of the metadata."""
     runner.alg.update = _on_all_cores(runner.alg.update)
-    latest = _latest(run_dir) if resume else None
+    latest = latest_run_checkpoint(run_dir) if resume else None
     if latest is None and seed is not None:
         latest = seed[0]
     elif latest is None and resume and training_state_path(out).is_file():
@@ -308,7 +308,7 @@ def _train(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
     from_seed = seed is not None and latest == seed[0]
     sittings = [] if latest is None or (from_seed and seed_starts_a_stage) else (
         _earlier_sittings(seed[1] if from_seed else out))
-    this_sitting = {"command": _command_line(),
+    this_sitting = {"command": command_line(),
                     "start_iteration": runner.current_learning_iteration, **(sitting or {})}
     earlier_s = sum(x["wall_clock_s"] for x in sittings)
     done_before = runner.current_learning_iteration
@@ -382,7 +382,7 @@ def widened_seed(source: Path, run_dir: Path, far_scan: bool) -> Path:
     the layout is the same) and written into the run folder."""
     from policies.llc.widen import WidenError, widen_training_state
 
-    state_path, old = training_state_path(source), _metadata(source).get("layout")
+    state_path, old = training_state_path(source), checkpoint_metadata(source).get("layout")
     if not state_path.is_file() or old is None:
         raise CheckpointError(f"{source}: widening needs its metadata and {state_path.name}")
     if layout.far_scan_of(old) and not far_scan:
@@ -403,7 +403,7 @@ def widened_seed(source: Path, run_dir: Path, far_scan: bool) -> Path:
 def earlier_stages(source: Path) -> list[dict]:
     """The stages that trained the teacher checkpoint `source`, its own the last: what a new
     stage started from it records."""
-    meta = _metadata(source)
+    meta = checkpoint_metadata(source)
     own = {"checkpoint": str(source), "code_version": meta.get("code_version"),
            "iterations": meta.get("iterations"), "env_steps": meta.get("env_steps"),
            "wall_clock_s": meta.get("wall_clock_s"),
@@ -429,7 +429,7 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
         set_aside_earlier_run(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
     out = out or CHECKPOINT_DIR / "llc_teacher.pt"
-    own = _latest(run_dir) is not None and resume
+    own = latest_run_checkpoint(run_dir) is not None and resume
     source_checkpoint = widen_from if widen_from is not None else new_stage_from
     seed, stages = None, []
     if source_checkpoint is not None and own:
@@ -447,12 +447,12 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
         # a run that goes on keeps its gait prior and height scan; a widened one (seed) the
         # scan it was widened into
         scan = cfg.env.far_scan
-        cfg = with_policy_layout_of(cfg, _metadata(origin).get("layout", {}))
+        cfg = with_policy_layout_of(cfg, checkpoint_metadata(origin).get("layout", {}))
         if seed is not None:
             cfg = with_overrides(cfg, far_scan=scan)
-        stages = _metadata(origin).get("earlier_stages", [])
+        stages = checkpoint_metadata(origin).get("earlier_stages", [])
     if origin is not None and origin.is_file():
-        cfg = with_settings_kept_from(cfg, _metadata(origin).get("config", {}), given)
+        cfg = with_settings_kept_from(cfg, checkpoint_metadata(origin).get("config", {}), given)
     env = LLCEnv(cfg.env)
     runner = OnPolicyRunner(env, teacher_runner_cfg(cfg), log_dir=str(run_dir))
     log_mirror_error_cheaply(runner.alg.symmetry)
@@ -468,14 +468,14 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
     def export(r, progress):
         save_checkpoint(out, r.alg.get_policy().state_dict(), arch,
                         layout.layout_signature(cfg.env.gait_lateral_lift, cfg.env.far_scan),
-                        {"kind": "llc_teacher", "command": _command_line(),
+                        {"kind": "llc_teacher", "command": command_line(),
                          "config": asdict(cfg), "curriculum": env.curriculum_state(),
                          **progress, **({"earlier_stages": stages} if stages else {})})
 
     # only on loading the new stage's seed: a later resume of its run keeps the scaled std
-    return _train(runner, cfg, run_dir, out, export, resume, seed,
-                  after_resume=rescale if seed is not None and new_stage_from else None,
-                  seed_starts_a_stage=new_stage_from is not None)
+    return train_in_chunks(runner, cfg, run_dir, out, export, resume, seed,
+                           after_resume=rescale if seed is not None and new_stage_from
+                           else None, seed_starts_a_stage=new_stage_from is not None)
 
 
 def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = None,
@@ -495,7 +495,7 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         set_aside_earlier_run(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
     out = out or CHECKPOINT_DIR / "llc_student.pt"
-    own = _latest(run_dir) is not None and resume
+    own = latest_run_checkpoint(run_dir) is not None and resume
     seed, stages, weights = None, [], None
     goes_on = resume and (own or training_state_path(out).is_file())
     if new_stage_from is not None and goes_on:
@@ -509,11 +509,11 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         else:
             weights = student_weights(source, cfg.env.far_scan)
     if seed is None and weights is None and goes_on:
-        stages = _metadata(out).get("earlier_stages", [])
+        stages = checkpoint_metadata(out).get("earlier_stages", [])
     # the checkpoint it goes on from
     origin = Path(new_stage_from) if seed or weights else (out if goes_on else None)
     if origin is not None and origin.is_file():
-        cfg = with_settings_kept_from(cfg, _metadata(origin).get("config", {}), given)
+        cfg = with_settings_kept_from(cfg, checkpoint_metadata(origin).get("config", {}), given)
     env = LLCEnv(cfg.env)
     runner = DistillationRunner(env, student_runner_cfg(cfg, teacher["architecture"]),
                                 log_dir=str(run_dir))
@@ -529,7 +529,7 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         start_from_student_weights(runner, Path(new_stage_from), *weights)
         set_rollout_std(runner.alg.get_policy(), cfg.rollout_std)
     arch = student_architecture(cfg)
-    teacher_iterations = _metadata(teacher_path).get("iterations")
+    teacher_iterations = checkpoint_metadata(teacher_path).get("iterations")
     labels = _flat_ground_labels(runner, cfg, teacher)
 
     def distil_from_the_configured_teacher(r):
@@ -549,17 +549,17 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
                      100 * labels.take_flat_share())
         save_checkpoint(out, r.alg.get_policy().state_dict(), arch,
                         layout.layout_signature(cfg.env.gait_lateral_lift, cfg.env.far_scan),
-                        {"kind": "llc_student", "command": _command_line(),
+                        {"kind": "llc_student", "command": command_line(),
                          "config": asdict(cfg), "teacher": cfg.teacher_checkpoint,
                          "teacher_iterations": teacher_iterations, **progress,
                          **({"flat_teacher": cfg.flat_teacher_checkpoint}
                             if labels is not None else {}),
                          **({"earlier_stages": stages} if stages else {})})
 
-    return _train(runner, cfg, run_dir, out, export, resume, seed,
-                  after_resume=distil_from_the_configured_teacher,
-                  sitting={"teacher_iterations": teacher_iterations},
-                  seed_starts_a_stage=seed is not None)
+    return train_in_chunks(runner, cfg, run_dir, out, export, resume, seed,
+                           after_resume=distil_from_the_configured_teacher,
+                           sitting={"teacher_iterations": teacher_iterations},
+                           seed_starts_a_stage=seed is not None)
 
 
 def _flat_ground_labels(runner, cfg: StudentTrainConfig, teacher: dict):
@@ -571,14 +571,14 @@ def _flat_ground_labels(runner, cfg: StudentTrainConfig, teacher: dict):
     flat_path = Path(cfg.flat_teacher_checkpoint)
     flat = load_checkpoint(flat_path, layout.expected_signature)
     log.info("labels on flat ground from %s (%s iterations)", flat_path,
-             _metadata(flat_path).get("iterations"))
+             checkpoint_metadata(flat_path).get("iterations"))
     return install_flat_ground_teacher(runner.alg, flat, teacher, flat_path, cfg.env.far_scan)
 
 
 def _student_scan_widening(source: Path, far_scan: bool) -> tuple | None:
     """The (old, new) student and teacher terms that a stage with `far_scan` from the student
     checkpoint `source` widens, or None where the layouts agree."""
-    old = _metadata(source).get("layout", {})
+    old = checkpoint_metadata(source).get("layout", {})
     if layout.far_scan_of(old) == far_scan:
         return None
     if not far_scan:
@@ -611,7 +611,7 @@ def student_weights(source: Path, far_scan: bool = False) -> tuple[dict, int]:
     from policies.llc.widen import old_columns, widen_model
 
     checkpoint = load_checkpoint(source, layout.expected_signature)
-    kind = _metadata(source).get("kind")
+    kind = checkpoint_metadata(source).get("kind")
     if kind != "llc_student":
         raise CheckpointError(f"{source}: a new student stage starts from a student checkpoint"
                               f" (this one is {kind!r}) or from its "
@@ -620,7 +620,7 @@ def student_weights(source: Path, far_scan: bool = False) -> tuple[dict, int]:
     if terms is not None:
         columns, width = old_columns(terms[0], terms[1])
         weights = widen_model(weights, columns, width, terms[0], terms[1])
-    return weights, int(_metadata(source).get("iterations", 0))
+    return weights, int(checkpoint_metadata(source).get("iterations", 0))
 
 
 def start_from_student_weights(runner, source: Path, state_dict: dict, iterations: int) -> None:

@@ -58,6 +58,32 @@ def test_bad_student_options_are_refused(tmp_path, args, reason):
     assert not (tmp_path / "run").exists() and not (tmp_path / "s.pt").exists()
 
 
+@pytest.mark.parametrize("args, reason", [
+    (["--std-scale", "0"], "--std-scale 0.0: expected a factor above 0, at most 2"),
+    (["--std-scale", "3"], "--std-scale 3.0: expected a factor above 0, at most 2"),
+    (["--learning-rate", "0"], "--learning-rate 0.0: expected above 0, at most 0.01"),
+    (["--stairs-share", "1.2"], "--stairs-share 1.2: expected a share from 0 to 1"),
+    (["--out", "{student}"], "the stage starts from it; write the result elsewhere"),
+    (["--critic-teacher", "{tmp}/none.pt"], "none_training_state.pt, which is not beside it"),
+])
+def test_bad_finetune_options_are_refused(tmp_path, args, reason):
+    student = tmp_path / "s.pt"
+    args = [a.format(student=student, tmp=tmp_path) for a in args]
+    result = CliRunner().invoke(app, ["train", "llc-finetune", str(student), "--run-dir",
+                                      str(tmp_path / "run"), "--out", str(tmp_path / "o.pt"),
+                                      *args])
+    assert result.exit_code != 0 and result.stdout == ""
+    assert result.stderr.strip().startswith("error:") and reason in result.stderr
+    assert not (tmp_path / "run").exists() and not (tmp_path / "o.pt").exists()
+
+
+def test_finetune_refuses_a_missing_student(tmp_path):
+    result = CliRunner().invoke(app, ["train", "llc-finetune", str(tmp_path / "s.pt"),
+                                      "--run-dir", str(tmp_path / "run")])
+    assert result.exit_code != 0 and "s.pt" in result.stderr and "not found" in result.stderr
+    assert not (tmp_path / "run").exists()
+
+
 def test_lateral_share_reaches_the_config_of_teacher_and_student():
     from cli.train_commands import with_lateral_share
     from policies.llc.train import StudentTrainConfig, TeacherTrainConfig
