@@ -97,6 +97,18 @@ def with_terrain_shares(cfg, flat: float | None, stairs: float | None = None):
     return with_overrides(cfg, curriculum=curriculum)
 
 
+def with_env_options(cfg, num_envs: int, lateral: float | None, flat: float | None,
+                     stairs: float | None):
+    """A train config with the command line's robot count, sideways share and terrain
+    shares; a bad share fails the command with a one-line reason."""
+    from policies.llc.train import with_overrides
+    try:
+        return with_terrain_shares(with_lateral_share(with_overrides(cfg, num_envs=num_envs),
+                                                      lateral), flat, stairs)
+    except ValueError as err:
+        fail(str(err))
+
+
 # rad of HFE at mid-swing; the knee bends twice that, and 0.8 already folds it by 1.6 rad
 MAX_LATERAL_LIFT = 0.8
 
@@ -230,14 +242,10 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 as_json: JsonOption = False) -> None:
     """GRU student distilled from the teacher with DAgger on noisy observations."""
     from policies.checkpoints import CheckpointError
-    from policies.llc.train import StudentTrainConfig, train_student, with_overrides
+    from policies.llc.train import StudentTrainConfig, train_student
 
-    cfg = with_overrides(StudentTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
-    try:
-        cfg = with_terrain_shares(with_lateral_share(cfg, lateral_share), flat_share,
-                                  stairs_share)
-    except ValueError as err:
-        fail(str(err))
+    cfg = with_env_options(StudentTrainConfig(max_wall_s=max_hours * 3600), num_envs, lateral_share,
+                           flat_share, stairs_share)
     changes = {}
     if iterations is not None:
         changes["iterations"] = iterations
@@ -301,14 +309,9 @@ def llc_finetune(student: Annotated[Path, typer.Argument(help="Student checkpoin
     """PPO on the distilled student, on its own noisy observations, with the teacher's critic."""
     from policies.checkpoints import CheckpointError
     from policies.llc.finetune import FinetuneConfig, finetune_student
-    from policies.llc.train import with_overrides
 
-    cfg = with_overrides(FinetuneConfig(max_wall_s=max_hours * 3600), num_envs=num_envs)
-    try:
-        cfg = with_terrain_shares(with_lateral_share(cfg, lateral_share), flat_share,
-                                  stairs_share)
-    except ValueError as err:
-        fail(str(err))
+    cfg = with_env_options(FinetuneConfig(max_wall_s=max_hours * 3600), num_envs, lateral_share,
+                           flat_share, stairs_share)
     changes = {}
     if iterations is not None:
         changes["iterations"] = iterations

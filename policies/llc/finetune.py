@@ -33,6 +33,7 @@ from policies.llc.train import (
     earlier_stages,
     latest_run_checkpoint,
     model_kwargs,
+    ppo_algorithm,
     set_aside_earlier_run,
     student_architecture,
     student_weights,
@@ -76,13 +77,8 @@ def finetune_runner_cfg(cfg: FinetuneConfig, actor_arch: dict, critic_arch: dict
         "num_steps_per_env": cfg.num_steps_per_env, "save_interval": cfg.save_interval,
         "obs_groups": {"actor": ["student"], "critic": ["teacher"]},
         "actor": {"class_name": "RNNModel", **model_kwargs(actor_arch)}, "critic": critic,
-        "algorithm": {"class_name": "PPO", "learning_rate": cfg.learning_rate,
-                      "num_learning_epochs": cfg.num_learning_epochs,
-                      "num_mini_batches": cfg.num_mini_batches, "gamma": cfg.gamma,
-                      "lam": cfg.lam, "clip_param": cfg.clip_param,
-                      # the std is held, so an entropy bonus would have nothing to move
-                      "entropy_coef": 0.0, "desired_kl": cfg.desired_kl,
-                      "schedule": "adaptive", "max_grad_norm": 1.0},
+        # the std is held, so an entropy bonus would have nothing to move
+        "algorithm": ppo_algorithm(cfg, entropy_coef=0.0),
         "logger": "tensorboard", "check_for_nan": True}
 
 
@@ -138,8 +134,10 @@ def finetune_student(cfg: FinetuneConfig, source: Path, run_dir: Path, out: Path
                          "critic_teacher": str(teacher), **progress,
                          "earlier_stages": stages})
 
+    # the source's env-steps were taken at DAgger's 24 steps an iteration, these at PPO's
+    counted_from = (iterations, int(checkpoint_metadata(source).get("env_steps", 0)))
     return train_in_chunks(runner, cfg, run_dir, out, export, resume, seed,
-                           seed_starts_a_stage=True)
+                           seed_starts_a_stage=True, counted_from=counted_from)
 
 
 def _write_seed(runner, path: Path, weights: dict, critic: dict, std: torch.Tensor,

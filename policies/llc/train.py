@@ -153,16 +153,20 @@ def teacher_runner_cfg(cfg: TeacherTrainConfig) -> dict:
         "num_steps_per_env": cfg.num_steps_per_env, "save_interval": cfg.save_interval,
         "obs_groups": {"actor": ["teacher"], "critic": ["teacher"]},
         "actor": {"class_name": "MLPModel", **model_kwargs(arch)}, "critic": critic,
-        "algorithm": {"class_name": "PPO", "learning_rate": cfg.learning_rate,
-                      "num_learning_epochs": cfg.num_learning_epochs,
-                      "num_mini_batches": cfg.num_mini_batches, "gamma": cfg.gamma,
-                      "lam": cfg.lam, "clip_param": cfg.clip_param,
-                      "entropy_coef": cfg.entropy_coef, "desired_kl": cfg.desired_kl,
-                      "schedule": "adaptive", "max_grad_norm": 1.0,
+        "algorithm": {**ppo_algorithm(cfg, cfg.entropy_coef),
                       "symmetry_cfg": {"data_augmentation_func": "policies.llc.symmetry:augment",
                                        "use_data_augmentation": True}
                       if cfg.symmetry_augmentation else None},
         "logger": "tensorboard", "check_for_nan": True}
+
+
+def ppo_algorithm(cfg, entropy_coef: float) -> dict:
+    """rsl-rl's PPO settings from a train config (the teacher's, or PPO on the student)."""
+    return {"class_name": "PPO", "learning_rate": cfg.learning_rate,
+            "num_learning_epochs": cfg.num_learning_epochs,
+            "num_mini_batches": cfg.num_mini_batches, "gamma": cfg.gamma, "lam": cfg.lam,
+            "clip_param": cfg.clip_param, "entropy_coef": entropy_coef,
+            "desired_kl": cfg.desired_kl, "schedule": "adaptive", "max_grad_norm": 1.0}
 
 
 def student_runner_cfg(cfg: StudentTrainConfig, teacher_arch: dict) -> dict:
@@ -275,12 +279,15 @@ def _on_all_cores(update):
 
 def train_in_chunks(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
                     seed: tuple[Path, Path] | None = None, after_resume=None,
-                    sitting: dict | None = None, seed_starts_a_stage: bool = False) -> dict:
+                    sitting: dict | None = None, seed_starts_a_stage: bool = False,
+                    counted_from: tuple[int, int] = (0, 0)) -> dict:
     """Chunks of `save_interval` iterations until done or out of wall-clock; export each.
     `seed` (training state, policy checkpoint) starts a run that has nothing to resume from,
     going on with its stage or, `seed_starts_a_stage`, starting a new one (whose wall-clock
     budget starts at zero); `after_resume(runner)` runs once a saved state is loaded;
-    `sitting` goes into this sitting's entry of the metadata."""
+    `sitting` goes into this sitting's entry of the metadata. `counted_from` (iteration,
+    env-steps) is where a stage whose iterations differ from its source's (PPO on a student
+    after DAgger) starts counting env-steps at this run's rate."""
     runner.alg.update = _on_all_cores(runner.alg.update)
     latest = latest_run_checkpoint(run_dir) if resume else None
     if latest is None and seed is not None:
@@ -333,7 +340,8 @@ def train_in_chunks(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
         elapsed = time.time() - start
         this_sitting["wall_clock_s"] = round(elapsed)
         export(runner, {"iterations": runner.current_learning_iteration,
-                        "env_steps": runner.current_learning_iteration * env_steps_per_it,
+                        "env_steps": counted_from[1] + env_steps_per_it * (
+                            runner.current_learning_iteration - counted_from[0]),
                         "wall_clock_s_this_sitting": round(elapsed),
                         "wall_clock_s": round(earlier_s + elapsed),
                         "sittings": [*sittings, this_sitting]})

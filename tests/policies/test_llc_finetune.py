@@ -42,7 +42,8 @@ def pair(tmp_path_factory):
 
 
 def tiny(teacher, **changes) -> FinetuneConfig:
-    return with_overrides(replace(FinetuneConfig(), save_interval=1, num_steps_per_env=4,
+    # PPO rollouts of 6 steps, the pair's of 4: env-steps are counted at each stage's own rate
+    return with_overrides(replace(FinetuneConfig(), save_interval=1, num_steps_per_env=6,
                                   critic_teacher_checkpoint=str(teacher), **changes), **TINY)
 
 
@@ -64,7 +65,7 @@ def test_the_stage_starts_from_the_student_and_the_teachers_critic(pair, tmp_pat
     teacher_weights = load_checkpoint(teacher, layout.expected_signature)["state_dict"]
     assert torch.allclose(came_out["distribution.std_param"],
                           0.5 * teacher_weights["distribution.std_param"])
-    assert came_out["obs_normalizer.count"] == went_in["obs_normalizer.count"] + 2 * 4 * 8
+    assert came_out["obs_normalizer.count"] == went_in["obs_normalizer.count"] + 2 * 6 * 8
     critic = torch.load(training_state_path(teacher), weights_only=True)["critic_state_dict"]
     state = torch.load(training_state_path(out), weights_only=False)
     for name, value in critic.items():
@@ -72,7 +73,7 @@ def test_the_stage_starts_from_the_student_and_the_teachers_critic(pair, tmp_pat
             assert torch.equal(state["critic_state_dict"][name], value), name
     meta = json.loads(out.with_suffix(".json").read_text())
     assert meta["kind"] == "llc_student" and meta["finetuned_from"] == str(student)
-    assert meta["critic_teacher"] == str(teacher) and meta["env_steps"] == 3 * 4 * 8
+    assert meta["critic_teacher"] == str(teacher) and meta["env_steps"] == 1 * 4 * 8 + 2 * 6 * 8
     assert [x["iterations"] for x in meta["earlier_stages"]] == [1]
     policy = LLCPolicy(out)
     assert policy.is_recurrent and policy.group == "student"
