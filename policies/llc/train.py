@@ -225,10 +225,20 @@ def checkpoint_metadata(checkpoint: Path) -> dict:
     return json.loads(meta.read_text()) if meta.is_file() else {}
 
 
-def _earlier_sittings(out: Path) -> list[dict]:
-    """The commands that trained the checkpoint being resumed, from its metadata, so that the
-    exported metadata lists every sitting and not only the last one."""
-    return checkpoint_metadata(out).get("sittings", [])
+def run_record_path(run_dir: Path) -> Path:
+    """The metadata of the run folder's last export, kept in the folder itself: a sitting that
+    resumes the folder with another --out still finds the sittings, stages and settings."""
+    return run_dir / "export.json"
+
+
+def resumed_metadata(run_dir: Path, out: Path) -> dict:
+    """The metadata of what a run that goes on resumes: its run folder's last export where
+    the folder has checkpoints of its own, else `out`'s (a fresh clone going on from the
+    training state kept beside the committed checkpoint, or a folder from before the record)."""
+    record = run_record_path(run_dir)
+    if latest_run_checkpoint(run_dir) is not None and record.is_file():
+        return json.loads(record.read_text())
+    return checkpoint_metadata(out)
 
 
 def training_state_path(out: Path) -> Path:
@@ -313,8 +323,12 @@ def train_in_chunks(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
     start = time.time()
     env_steps_per_it = cfg.num_steps_per_env * cfg.env.num_envs
     from_seed = seed is not None and latest == seed[0]
-    sittings = [] if latest is None or (from_seed and seed_starts_a_stage) else (
-        _earlier_sittings(seed[1] if from_seed else out))
+    # the commands that trained what is resumed, so that the export lists every sitting
+    if latest is None or (from_seed and seed_starts_a_stage):
+        sittings = []
+    else:
+        resumed = checkpoint_metadata(seed[1]) if from_seed else resumed_metadata(run_dir, out)
+        sittings = resumed.get("sittings", [])
     this_sitting = {"command": command_line(),
                     "start_iteration": runner.current_learning_iteration, **(sitting or {})}
     earlier_s = sum(x["wall_clock_s"] for x in sittings)
@@ -346,6 +360,7 @@ def train_in_chunks(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
                         "wall_clock_s": round(earlier_s + elapsed),
                         "sittings": [*sittings, this_sitting]})
         curriculum_path(run_dir).write_text(json.dumps(runner.env.curriculum_state()) + "\n")
+        run_record_path(run_dir).write_text(out.with_suffix(".json").read_text())
         log.info("iteration %d, %.0f s", runner.current_learning_iteration, elapsed)
         if elapsed > cfg.max_wall_s:
             log.info("wall-clock budget reached")
@@ -448,19 +463,21 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
                 Path(source_checkpoint))
     # a run that goes on trains with the gait prior it was trained with so far
     goes_on = resume and (own or training_state_path(out).is_file())
-    origin = seed[1] if seed else (out if goes_on else None)  # the checkpoint it goes on from
+    # the metadata of the checkpoint it goes on from
+    origin = (checkpoint_metadata(seed[1]) if seed else
+              resumed_metadata(run_dir, out) if goes_on else {})
     if seed is not None and new_stage_from is not None:
         stages = earlier_stages(seed[1])
-    elif origin is not None and origin.is_file():
+    elif origin:
         # a run that goes on keeps its gait prior and height scan; a widened one (seed) the
         # scan it was widened into
         scan = cfg.env.far_scan
-        cfg = with_policy_layout_of(cfg, checkpoint_metadata(origin).get("layout", {}))
+        cfg = with_policy_layout_of(cfg, origin.get("layout", {}))
         if seed is not None:
             cfg = with_overrides(cfg, far_scan=scan)
-        stages = checkpoint_metadata(origin).get("earlier_stages", [])
-    if origin is not None and origin.is_file():
-        cfg = with_settings_kept_from(cfg, checkpoint_metadata(origin).get("config", {}), given)
+        stages = origin.get("earlier_stages", [])
+    if origin:
+        cfg = with_settings_kept_from(cfg, origin.get("config", {}), given)
     env = LLCEnv(cfg.env)
     runner = OnPolicyRunner(env, teacher_runner_cfg(cfg), log_dir=str(run_dir))
     log_mirror_error_cheaply(runner.alg.symmetry)
@@ -516,12 +533,13 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
             seed = (widened_student_seed(source, run_dir, cfg.env.far_scan), source)
         else:
             weights = student_weights(source, cfg.env.far_scan)
-    if seed is None and weights is None and goes_on:
-        stages = checkpoint_metadata(out).get("earlier_stages", [])
-    # the checkpoint it goes on from
-    origin = Path(new_stage_from) if seed or weights else (out if goes_on else None)
-    if origin is not None and origin.is_file():
-        cfg = with_settings_kept_from(cfg, checkpoint_metadata(origin).get("config", {}), given)
+    # the metadata of the checkpoint it goes on from
+    origin = (checkpoint_metadata(Path(new_stage_from)) if seed or weights else
+              resumed_metadata(run_dir, out) if goes_on else {})
+    if seed is None and weights is None:
+        stages = origin.get("earlier_stages", [])
+    if origin:
+        cfg = with_settings_kept_from(cfg, origin.get("config", {}), given)
     env = LLCEnv(cfg.env)
     runner = DistillationRunner(env, student_runner_cfg(cfg, teacher["architecture"]),
                                 log_dir=str(run_dir))

@@ -159,6 +159,15 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     meta = json.loads(stage3.with_suffix(".json").read_text())
     assert [x["start_iteration"] for x in meta["sittings"]] == [4]
     assert [x["iterations"] for x in meta["earlier_stages"]] == [3, 4]
+    # a sitting that resumes a run folder with another --out goes on with the folder's record
+    # of its sittings and stages (the forty-first sitting's lost them: they were read from
+    # the new --out, which had none)
+    moved = tmp_path / "moved" / "llc_student.pt"
+    assert train_student(replace(student_cfg, iterations=7, learning_rate=0.0),
+                         tmp_path / "stage3_run", moved)["iterations"] == 7
+    meta = json.loads(moved.with_suffix(".json").read_text())
+    assert [x["start_iteration"] for x in meta["sittings"]] == [4, 6]
+    assert [x["iterations"] for x in meta["earlier_stages"]] == [3, 4]
     with pytest.raises(CheckpointError, match="starts from a student checkpoint .this one is "
                                               "'llc_teacher'. or from its other_teacher_train"):
         train_student(student_cfg, tmp_path / "r", tmp_path / "r" / "llc_student.pt",
