@@ -360,7 +360,10 @@ def train_in_chunks(runner, cfg, run_dir: Path, out: Path, export, resume: bool,
                         "wall_clock_s": round(earlier_s + elapsed),
                         "sittings": [*sittings, this_sitting]})
         curriculum_path(run_dir).write_text(json.dumps(runner.env.curriculum_state()) + "\n")
-        run_record_path(run_dir).write_text(out.with_suffix(".json").read_text())
+        # atomically, as the export: a sitting cut mid-write leaves the record before it
+        record = run_record_path(run_dir).with_suffix(".json.tmp")
+        record.write_text(out.with_suffix(".json").read_text())
+        record.replace(run_record_path(run_dir))
         log.info("iteration %d, %.0f s", runner.current_learning_iteration, elapsed)
         if elapsed > cfg.max_wall_s:
             log.info("wall-clock budget reached")
