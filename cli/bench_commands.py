@@ -81,6 +81,23 @@ def bench_llc_falls(as_json: JsonOption = False,
         fail(str(err))
 
 
+@bench_app.command("llc-labels")
+def bench_llc_labels(actor: Path = typer.Argument(..., help="Checkpoint that drives."),
+                     labeller: Path = typer.Argument(..., help="Checkpoint that labels its "
+                                                     "states (the student's teacher)."),
+                     as_json: JsonOption = False,
+                     seed: int = typer.Option(1, help="Seed of `bench llc` whose cruise at "
+                                              "1.5 m/s is replayed.")) -> None:
+    """Per action, a policy's mean in the flat cruise and its labeller's on the same states."""
+    from bench.llc_labels import run_llc_labels_bench
+    from policies.checkpoints import CheckpointError
+
+    try:
+        emit(run_llc_labels_bench(actor, labeller, seed), as_json)
+    except CheckpointError as err:
+        fail(str(err))
+
+
 @bench_app.command("llc-run")
 def bench_llc_run(run_dir: Path = typer.Argument(..., help="Folder of a teacher or student "
                                                  "training run (its model_N.pt)."),

@@ -236,6 +236,10 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 fall_horizon: Annotated[float | None, typer.Option(
                     "--fall-horizon", help="Seconds before a fall that --fall-weight weighs "
                     "(default 0.5; the look-ahead ends with the rollout, 0.48 s).")] = None,
+                teacher_driven_share: Annotated[float | None, typer.Option(
+                    "--teacher-driven-share", help="Share of the robots that step with the "
+                    "teacher's actions, their states still labelled for the student (default "
+                    "0: the student drives every robot).")] = None,
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
                 stairs_share: StairsShare = None,
@@ -264,7 +268,9 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
     for field, flag, value, low, high, unit in (
             ("reconstruction_weight", "--reconstruction-weight", reconstruction_weight, 0, 10, ""),
             ("fall_weight", "--fall-weight", fall_weight, 0, 100, ""),
-            ("fall_horizon_s", "--fall-horizon", fall_horizon, 0.02, 10, " s")):
+            ("fall_horizon_s", "--fall-horizon", fall_horizon, 0.02, 10, " s"),
+            ("teacher_driven_share", "--teacher-driven-share", teacher_driven_share, 0, 0.9,
+             "")):
         if value is not None:
             if not low <= value <= high:
                 fail(f"{flag} {value}: expected {low:g} to {high:g}{unit}")

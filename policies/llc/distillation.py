@@ -1,4 +1,4 @@
-"""The student's distillation: rsl-rl's Distillation with two optional extras on its loss.
+"""The student's distillation: rsl-rl's Distillation with optional extras.
 
 - A belief decoder (policies/llc/belief.py): the GRU state also reconstructs privileged
   terms of the teacher, as in the paper's student (Miki et al. 2022).
@@ -7,8 +7,13 @@
   falls are robots its teacher keeps up (thirty-eighth sitting, docs/llc.md), and its
   imitation error over the half second before them is 7-12 times its mean; those samples
   are about one in a thousand of a rollout, so the plain mean hardly asks for them.
-With both at 0 the update is Distillation's (rsl-rl-lib 5): the paper's loss, the actions
-alone.
+- Teacher-driven robots (DAgger's mixture, Ross et al. 2011): a share of the robots step
+  with the teacher's actions while the student is still run and labelled on their states.
+  The student's own rollouts drift along postures where the teacher's labels follow the
+  state (forty-second sitting, docs/llc.md: the front hips 0.2 rad off the teacher's own
+  cruise, and the labels there drive 1.5 % fast); the teacher's own states anchor them.
+With all three at 0 the update is Distillation's (rsl-rl-lib 5): the paper's loss, the
+actions alone, on the student's own rollouts.
 
 The decoder is a linear map of the GRU state with its own Adam, so that the student's
 weights and optimizer state keep their layout: a student trained with it exports and
@@ -59,7 +64,7 @@ class StudentDistillation(Distillation):
     def __init__(self, student, teacher, storage, reconstruction_weight: float = 0.0,
                  reconstruction_columns: list[int] | None = None, rnn_hidden_dim: int = 256,
                  decoder_learning_rate: float = 3e-3, fall_weight: float = 0.0,
-                 fall_horizon: int = 25, **kwargs):
+                 fall_horizon: int = 25, teacher_driven_share: float = 0.0, **kwargs):
         super().__init__(student, teacher, storage, **kwargs)
         self.reconstruction_weight = reconstruction_weight
         self.columns = torch.as_tensor(reconstruction_columns or [], dtype=torch.long)
@@ -74,10 +79,23 @@ class StudentDistillation(Distillation):
         # which robots' steps ended in a fall (not a time-out), as the storage fills
         self.falls = torch.zeros(storage.dones.shape[:2], dtype=torch.bool)
         self.fall_samples = 0.0  # share of the last update's samples weighted up
+        # the first robots step with the teacher's actions (the same robots every rollout:
+        # each episode draws its robot and tile anew)
+        robots = storage.dones.shape[1]
+        self.teacher_driven = torch.arange(robots) < round(teacher_driven_share * robots)
+
+    def act(self, obs) -> torch.Tensor:
+        actions = super().act(obs)
+        if not self.teacher_driven.any():
+            return actions
+        return torch.where(self.teacher_driven[:, None], self.transition.privileged_actions,
+                           actions)
 
     def process_env_step(self, obs, rewards, dones, extras) -> None:
         time_outs = extras.get("time_outs", torch.zeros_like(dones)).bool()
-        self.falls[self.storage.step] = dones.bool().view(-1) & ~time_outs.view(-1)
+        # the student's own falls: not those of the robots the teacher drives
+        self.falls[self.storage.step] = dones.bool().view(-1) & ~time_outs.view(-1) & \
+            ~self.teacher_driven
         super().process_env_step(obs, rewards, dones, extras)
 
     def reconstruction_loss(self, hidden: torch.Tensor, teacher_obs: torch.Tensor,

@@ -106,6 +106,9 @@ class StudentTrainConfig:
     # (policies/llc/distillation.py); 0 is the paper's loss, every sample alike
     fall_weight: float = 0.0
     fall_horizon_s: float = 0.5
+    # share of the robots that step with the teacher's actions, still labelled for the
+    # student (policies/llc/distillation.py); 0 is the paper's DAgger, the student drives all
+    teacher_driven_share: float = 0.0
     teacher_checkpoint: str = str(CHECKPOINT_DIR / "llc_teacher.pt")
     # Labels on flat ground from this teacher instead (policies/llc/two_teachers.py): one
     # that drives flat ground cheaper, the configured one labelling the rest
@@ -184,9 +187,10 @@ def student_runner_cfg(cfg: StudentTrainConfig, teacher_arch: dict) -> dict:
 
 
 def student_algorithm(cfg: StudentTrainConfig) -> dict:
-    """The algorithm's settings for the belief decoder and the fall weighting
-    (policies/llc/distillation.py); none, rsl-rl's Distillation, where both are off."""
-    if cfg.reconstruction_weight <= 0 and cfg.fall_weight <= 0:
+    """The algorithm's settings for the belief decoder, the fall weighting and the
+    teacher-driven robots (policies/llc/distillation.py); none, rsl-rl's Distillation, where
+    all are off."""
+    if cfg.reconstruction_weight <= 0 and cfg.fall_weight <= 0 and cfg.teacher_driven_share <= 0:
         return {}
     decoder = {} if cfg.reconstruction_weight <= 0 else {
         "reconstruction_weight": cfg.reconstruction_weight,
@@ -196,7 +200,8 @@ def student_algorithm(cfg: StudentTrainConfig) -> dict:
         "decoder_learning_rate": cfg.reconstruction_learning_rate}
     return {"class_name": "policies.llc.distillation:StudentDistillation", **decoder,
             "fall_weight": cfg.fall_weight,
-            "fall_horizon": max(1, round(cfg.fall_horizon_s / rc.LLC_DT))}
+            "fall_horizon": max(1, round(cfg.fall_horizon_s / rc.LLC_DT)),
+            "teacher_driven_share": cfg.teacher_driven_share}
 
 
 def latest_run_checkpoint(run_dir: Path) -> Path | None:
