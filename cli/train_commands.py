@@ -240,6 +240,11 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "--teacher-driven-share", help="Share of the robots that step with the "
                     "teacher's actions, their states still labelled for the student (default "
                     "0: the student drives every robot).")] = None,
+                posture_anchor: Annotated[float | None, typer.Option(
+                    "--posture-anchor", help="Share of the offset of the student-driven "
+                    "robots' flat-ground leg labels from the teacher-driven robots' at the same "
+                    "command taken off them, pulling the student's posture to the teacher's "
+                    "(default 0: off; needs --teacher-driven-share).")] = None,
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
                 stairs_share: StairsShare = None,
@@ -270,11 +275,15 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
             ("fall_weight", "--fall-weight", fall_weight, 0, 100, ""),
             ("fall_horizon_s", "--fall-horizon", fall_horizon, 0.02, 10, " s"),
             ("teacher_driven_share", "--teacher-driven-share", teacher_driven_share, 0, 0.9,
-             "")):
+             ""),
+            ("posture_anchor", "--posture-anchor", posture_anchor, 0, 1, "")):
         if value is not None:
             if not low <= value <= high:
                 fail(f"{flag} {value}: expected {low:g} to {high:g}{unit}")
             changes[field] = value
+    if changes.get("posture_anchor", 0) > 0 and changes.get("teacher_driven_share", 0) <= 0:
+        fail("--posture-anchor needs --teacher-driven-share above 0: the teacher-driven "
+             "robots' flat ground shows the posture it anchors to")
     if reconstruct is not None:
         from policies.llc.belief import reconstruction_columns
         terms = tuple(t.strip() for t in reconstruct.split(",") if t.strip())

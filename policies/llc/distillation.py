@@ -12,7 +12,11 @@
   The student's own rollouts drift along postures where the teacher's labels follow the
   state (forty-second sitting, docs/llc.md: the front hips 0.2 rad off the teacher's own
   cruise, and the labels there drive 1.5 % fast); the teacher's own states anchor them.
-With all three at 0 the update is Distillation's (rsl-rl-lib 5): the paper's loss, the
+- The posture anchor (policies/llc/posture.py): on flat ground the student-driven robots'
+  leg labels are shifted by `posture_anchor` times their offset from the teacher-driven
+  robots' near the same command, so that the posture the labels follow is pulled back to the
+  teacher's. It needs teacher-driven robots.
+With all four at 0 the update is Distillation's (rsl-rl-lib 5): the paper's loss, the
 actions alone, on the student's own rollouts.
 
 The decoder is a linear map of the GRU state with its own Adam, so that the student's
@@ -25,6 +29,8 @@ from rsl_rl.algorithms import Distillation
 from torch import nn
 
 from policies.llc.belief import column_scale
+from policies.llc.posture import (LOGGED_COLUMNS, LOGGED_JOINTS, anchored_labels, offset_at,
+                                  on_flat_ground)
 
 
 def steps_to_own_fall(falls: torch.Tensor, dones: torch.Tensor) -> torch.Tensor:
@@ -64,7 +70,9 @@ class StudentDistillation(Distillation):
     def __init__(self, student, teacher, storage, reconstruction_weight: float = 0.0,
                  reconstruction_columns: list[int] | None = None, rnn_hidden_dim: int = 256,
                  decoder_learning_rate: float = 3e-3, fall_weight: float = 0.0,
-                 fall_horizon: int = 25, teacher_driven_share: float = 0.0, **kwargs):
+                 fall_horizon: int = 25, teacher_driven_share: float = 0.0,
+                 posture_anchor: float = 0.0, height_columns: list[int] | None = None,
+                 command_columns: list[int] | None = None, **kwargs):
         super().__init__(student, teacher, storage, **kwargs)
         self.reconstruction_weight = reconstruction_weight
         self.columns = torch.as_tensor(reconstruction_columns or [], dtype=torch.long)
@@ -83,6 +91,13 @@ class StudentDistillation(Distillation):
         # each episode draws its robot and tile anew)
         robots = storage.dones.shape[1]
         self.teacher_driven = torch.arange(robots) < round(teacher_driven_share * robots)
+        if posture_anchor > 0 and not (self.teacher_driven.any() and height_columns
+                                       and command_columns):
+            raise ValueError("the posture anchor needs teacher-driven robots and the columns "
+                             "of the teacher's height samples and command")
+        self.posture_anchor = posture_anchor
+        self.height_columns = torch.as_tensor(height_columns or [], dtype=torch.long)
+        self.command_columns = torch.as_tensor(command_columns or [], dtype=torch.long)
 
     def act(self, obs) -> torch.Tensor:
         actions = super().act(obs)
@@ -105,10 +120,28 @@ class StudentDistillation(Distillation):
         target = (teacher_obs[..., self.columns] - mean) / std
         return nn.functional.mse_loss(self.decoder(hidden), target)
 
+    def anchor_posture(self) -> torch.Tensor | None:
+        """Shift the stored leg labels of the student-driven robots on flat ground by the
+        posture anchor (policies/llc/posture.py); the offset at the cruise command before
+        the shift, None where unmeasured."""
+        if self.posture_anchor <= 0:
+            return None
+        teacher_obs = self.storage.observations["teacher"]
+        flat = on_flat_ground(teacher_obs[..., self.height_columns])
+        commands = teacher_obs[..., self.command_columns]
+        labels = self.storage.privileged_actions
+        cruise = offset_at(labels, flat, self.teacher_driven, commands)
+        labels.copy_(anchored_labels(labels, flat, self.teacher_driven, commands,
+                                     self.posture_anchor))
+        return cruise
+
     def update(self) -> dict[str, float]:
         # as Distillation.update (rsl-rl-lib 5), the action loss weighted per sample and the
-        # reconstruction term added per step
+        # reconstruction term added per step; the behaviour loss logged is against the
+        # teacher's own labels, the loss minimized against the anchored ones
         self.num_updates += 1
+        teacher_labels = self.storage.privileged_actions.clone()
+        offset = self.anchor_posture()
         decoding = self.decoder is not None
         scale = column_scale(self.storage.observations["teacher"][..., self.columns]) \
             if decoding else None
@@ -123,7 +156,7 @@ class StudentDistillation(Distillation):
             self.student.detach_hidden_state()
             for t, batch in enumerate(self.storage.generator()):
                 actions = self.student(batch.observations)
-                behavior = nn.functional.mse_loss(actions, batch.privileged_actions)
+                behavior = nn.functional.mse_loss(actions, teacher_labels[t])
                 loss = loss + weighted_action_loss(actions, batch.privileged_actions,
                                                    weights[t], mean_weight)
                 behavior_sum += behavior.item()
@@ -159,6 +192,12 @@ class StudentDistillation(Distillation):
             losses["reconstruction"] = reconstruction_sum / count
         if self.fall_weight > 0:
             losses["fall_weighted_samples"] = self.fall_samples
+        if offset is not None:
+            # the posture walk as training goes: the offset at bench llc-labels' cruise, the
+            # front hips' (action units) and its norm over the legs
+            for name, value in zip(LOGGED_JOINTS, offset[LOGGED_COLUMNS].tolist()):
+                losses[f"posture_offset_{name}"] = value
+            losses["posture_offset_norm"] = float(offset.norm())
         return losses
 
     def save(self) -> dict:

@@ -23,6 +23,7 @@ from policies.llc import layout
 from policies.llc.belief import RECONSTRUCTED_TERMS, reconstruction_columns
 from policies.llc.config import LLCEnvConfig, known_reward_scales, reward_term_names
 from policies.llc.env import LLCEnv
+from policies.llc.posture import command_columns, height_columns
 from policies.llc.symmetry import log_mirror_error_cheaply
 from sim.robot import constants as rc
 
@@ -109,6 +110,10 @@ class StudentTrainConfig:
     # share of the robots that step with the teacher's actions, still labelled for the
     # student (policies/llc/distillation.py); 0 is the paper's DAgger, the student drives all
     teacher_driven_share: float = 0.0
+    # gain of the posture anchor (policies/llc/posture.py): that share of the flat-ground leg
+    # labels' offset from the teacher-driven robots' near the same command is taken off; needs
+    # teacher-driven robots
+    posture_anchor: float = 0.0
     teacher_checkpoint: str = str(CHECKPOINT_DIR / "llc_teacher.pt")
     # Labels on flat ground from this teacher instead (policies/llc/two_teachers.py): one
     # that drives flat ground cheaper, the configured one labelling the rest
@@ -187,10 +192,11 @@ def student_runner_cfg(cfg: StudentTrainConfig, teacher_arch: dict) -> dict:
 
 
 def student_algorithm(cfg: StudentTrainConfig) -> dict:
-    """The algorithm's settings for the belief decoder, the fall weighting and the
-    teacher-driven robots (policies/llc/distillation.py); none, rsl-rl's Distillation, where
-    all are off."""
-    if cfg.reconstruction_weight <= 0 and cfg.fall_weight <= 0 and cfg.teacher_driven_share <= 0:
+    """The algorithm's settings for the belief decoder, the fall weighting, the
+    teacher-driven robots and the posture anchor (policies/llc/distillation.py); none,
+    rsl-rl's Distillation, where all are off."""
+    if cfg.reconstruction_weight <= 0 and cfg.fall_weight <= 0 and \
+            cfg.teacher_driven_share <= 0 and cfg.posture_anchor <= 0:
         return {}
     decoder = {} if cfg.reconstruction_weight <= 0 else {
         "reconstruction_weight": cfg.reconstruction_weight,
@@ -201,7 +207,10 @@ def student_algorithm(cfg: StudentTrainConfig) -> dict:
     return {"class_name": "policies.llc.distillation:StudentDistillation", **decoder,
             "fall_weight": cfg.fall_weight,
             "fall_horizon": max(1, round(cfg.fall_horizon_s / rc.LLC_DT)),
-            "teacher_driven_share": cfg.teacher_driven_share}
+            "teacher_driven_share": cfg.teacher_driven_share,
+            "posture_anchor": cfg.posture_anchor,
+            "height_columns": height_columns(cfg.env.far_scan),
+            "command_columns": command_columns(cfg.env.far_scan)}
 
 
 def latest_run_checkpoint(run_dir: Path) -> Path | None:

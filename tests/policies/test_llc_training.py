@@ -201,14 +201,16 @@ def test_two_iteration_teacher_then_student_training(tmp_path):
     # a stage that weighs the samples before falls and lets the teacher drive a quarter of the
     # robots, without the decoder: no decoder saved, the settings in the metadata, and the
     # student's layout kept
-    weighted = replace(student_cfg, iterations=8, fall_weight=5.0, teacher_driven_share=0.25)
+    weighted = replace(student_cfg, iterations=8, fall_weight=5.0, teacher_driven_share=0.25,
+                       posture_anchor=0.5)
     stage6 = tmp_path / "stage6" / "llc_student.pt"
     assert train_student(weighted, tmp_path / "stage6_run", stage6,
                          new_stage_from=stage5)["iterations"] == 8
     assert "decoder_state_dict" not in torch.load(training_state_path(stage6),
                                                   weights_only=False)
     stage6_config = json.loads(stage6.with_suffix(".json").read_text())["config"]
-    assert (stage6_config["fall_weight"], stage6_config["teacher_driven_share"]) == (5.0, 0.25)
+    assert (stage6_config["fall_weight"], stage6_config["teacher_driven_share"],
+            stage6_config["posture_anchor"]) == (5.0, 0.25, 0.5)
     assert load_checkpoint(stage6, layout.expected_signature)["state_dict"].keys() == \
         went_in.keys()
 
