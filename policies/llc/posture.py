@@ -17,7 +17,8 @@ command scaled by its ranges). The student-driven robots' leg labels are shifted
 times the two means' difference, shrunk where few samples lie near the command. The labels
 then ask each state for a posture a little nearer the teacher's at its command, and the
 student's is pulled back to it; the wheels, and every sample off flat ground, keep the
-teacher's labels as they are.
+teacher's labels as they are. At gain 0.5 this halved the walk, without pinning it
+(forty-third sitting: near the cruise the teacher-driven group is a few robots an update).
 """
 
 import torch
