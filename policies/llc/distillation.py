@@ -29,8 +29,13 @@ from rsl_rl.algorithms import Distillation
 from torch import nn
 
 from policies.llc.belief import column_scale
-from policies.llc.posture import (LOGGED_COLUMNS, LOGGED_JOINTS, anchored_labels, offset_at,
-                                  on_flat_ground)
+from policies.llc.posture import (
+    LOGGED_COLUMNS,
+    LOGGED_JOINTS,
+    anchored_labels,
+    offset_at,
+    on_flat_ground,
+)
 
 
 def steps_to_own_fall(falls: torch.Tensor, dones: torch.Tensor) -> torch.Tensor:

@@ -6,11 +6,9 @@ from rsl_rl.models import MLPModel
 from rsl_rl.storage import RolloutStorage
 from tensordict import TensorDict
 
-from policies.llc import layout
+from policies.llc import layout, posture
 from policies.llc.distillation import StudentDistillation
-from policies.llc import posture
-from policies.llc.posture import (CRUISE_COMMAND, command_columns, height_columns,
-                                  on_flat_ground)
+from policies.llc.posture import CRUISE_COMMAND, command_columns, height_columns, on_flat_ground
 
 LF_HAA, RF_HAA, WHEEL = 0, 3, 12
 
