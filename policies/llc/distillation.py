@@ -200,7 +200,7 @@ class StudentDistillation(Distillation):
         if offset is not None:
             # the posture walk as training goes: the offset at bench llc-labels' cruise, the
             # front hips' (action units) and its norm over the legs
-            for name, value in zip(LOGGED_JOINTS, offset[LOGGED_COLUMNS].tolist()):
+            for name, value in zip(LOGGED_JOINTS, offset[LOGGED_COLUMNS].tolist(), strict=True):
                 losses[f"posture_offset_{name}"] = value
             losses["posture_offset_norm"] = float(offset.norm())
         return losses
