@@ -65,6 +65,16 @@ def given_settings(scales: dict[str, float], share: float | None) -> frozenset[s
     return frozenset(scales) | ({"lateral_probability"} if share is not None else set())
 
 
+def parse_friction(text: str) -> tuple[float, float]:
+    """'C1,C2' (Nms/rad, Nm) -> the joint friction a told actor sees."""
+    from policies.llc.told import checked_friction
+    try:
+        c1, c2 = (float(x) for x in text.split(","))
+    except ValueError:
+        raise ValueError(f"--told-friction {text!r}: expected C1,C2, e.g. 0.15,0.45") from None
+    return checked_friction(c1, c2)
+
+
 def _checked_share(option: str, share: float) -> float:
     if not 0.0 <= share <= 1.0:
         raise ValueError(f"{option} {share}: expected a share from 0 to 1")
@@ -151,6 +161,11 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "--far-scan", help="Observe heights on rings around the base out to "
                     "1.5 m as well; a source checkpoint without them is widened into them, "
                     "a resumed run keeps its checkpoint's scan.")] = False,
+                told_friction: Annotated[str | None, typer.Option(
+                    "--told-friction", help="C1,C2 (Nms/rad, Nm): the actor sees this joint "
+                    "friction for every robot, the critic each robot's own, as the student "
+                    "cannot read it; the checkpoint is exported told (see llc-tell). A run "
+                    "that goes on keeps its checkpoint's.")] = None,
                 as_json: JsonOption = False) -> None:
     """Privileged teacher MLP with PPO on the parameterized terrains."""
     from policies.checkpoints import CheckpointError
@@ -176,6 +191,8 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
             cfg = with_overrides(cfg, gait_lateral_lift=lateral_lift)
         cfg = with_terrain_shares(with_lateral_share(cfg, lateral_share), flat_share,
                                   stairs_share)
+        if told_friction is not None:
+            cfg = with_overrides(cfg, actor_told_friction=parse_friction(told_friction))
     except ValueError as err:
         fail(str(err))
     if iterations is not None:
@@ -198,7 +215,8 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
     try:
         summary = train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh,
                                 widen_from=widen_from, new_stage_from=new_stage_from,
-                                given=given_settings(scales, lateral_share))
+                                given=given_settings(scales, lateral_share)
+                                | ({"actor_told_friction"} if told_friction else set()))
     except (CheckpointError, ValueError) as err:
         fail(str(err))
     emit(summary, as_json)

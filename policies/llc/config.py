@@ -122,6 +122,11 @@ class LLCEnvConfig:
     # both observation groups: a policy's own, like the lateral lift. Off for the committed
     # pair; `citynav train llc-teacher --far-scan` widens a teacher into it.
     far_scan: bool = False
+    # (C1 Nms/rad, C2 Nm) or None: the teacher's actor sees this joint friction for every
+    # robot (the observation group layout.TOLD_TEACHER_GROUP) while its critic reads each
+    # robot's own: PPO on a teacher told one friction (policies/llc/told.py), so that it
+    # learns to be robust to what the student cannot read. Off for the committed teacher.
+    actor_told_friction: tuple[float, float] | None = None
     # Command curriculum: commands are drawn from scale x the full ranges; the scale grows by
     # a step whenever finished episodes track well on average, and shrinks when they do not.
     command_scale_start: float = 0.5

@@ -26,6 +26,7 @@ from policies.llc.terrain import (
     TYPES,
     Terrain,
 )
+from policies.llc.told import told_observation
 from sim import metrics
 from sim.actuators import NUM_LEG, ActuatorModel
 from sim.robot import constants as rc
@@ -279,8 +280,11 @@ class LLCEnv(VecEnv):
             noisy(qd, velocity_noise), self.actions, self.commands, self.phase,
             noisy(heights + offset, noise.heights),
             None if far is None else noisy(far + offset, noise.heights))
-        return TensorDict({"teacher": torch.from_numpy(teacher),
-                           "student": torch.from_numpy(student)}, batch_size=[n])
+        groups = {"teacher": torch.from_numpy(teacher), "student": torch.from_numpy(student)}
+        if self.cfg.actor_told_friction is not None:
+            groups[layout.TOLD_TEACHER_GROUP] = torch.from_numpy(
+                told_observation(teacher, self.cfg.far_scan, self.cfg.actor_told_friction))
+        return TensorDict(groups, batch_size=[n])
 
     def curriculum_state(self) -> dict:
         """Terrain and command curricula, kept with the training state so that a later

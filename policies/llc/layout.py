@@ -129,9 +129,16 @@ TEACHER_OBS_DIM = sum(n for _, n in TEACHER_TERMS)
 FAR_HEIGHTS_TERM = ("far_heights", LLC_FAR_POINTS)
 
 
+# The teacher's observations with the joint friction told (LLCEnvConfig.actor_told_friction):
+# what the actor of a told PPO stage reads; the teacher's layout.
+TOLD_TEACHER_GROUP = "teacher_told"
+
+
 def group_terms(group: str, far_scan: bool = False) -> tuple:
-    """The (name, size) terms of an observation group ("teacher", "student")."""
-    terms = {"teacher": TEACHER_TERMS, "student": STUDENT_TERMS}[group]
+    """The (name, size) terms of an observation group ("teacher", "student", or the told
+    teacher's)."""
+    terms = {"teacher": TEACHER_TERMS, TOLD_TEACHER_GROUP: TEACHER_TERMS,
+             "student": STUDENT_TERMS}[group]
     return (*terms, FAR_HEIGHTS_TERM) if far_scan else terms
 
 

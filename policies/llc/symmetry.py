@@ -102,7 +102,7 @@ def _torch_map(terms: tuple) -> tuple[torch.Tensor, torch.Tensor]:
 
 # by group and width: with and without the far scan (a policy's own)
 _MAPS = {(group, layout.obs_dim(group, far)): _torch_map(layout.group_terms(group, far))
-         for group in ("teacher", "student") for far in (False, True)}
+         for group in ("teacher", layout.TOLD_TEACHER_GROUP, "student") for far in (False, True)}
 _ACTION_MAP = tuple(torch.as_tensor(x) for x in _actions())
 
 

@@ -17,6 +17,7 @@ architecture and layout, and everything that loads a teacher loads it.
 import json
 from pathlib import Path
 
+import numpy as np
 import torch
 
 from policies.checkpoints import CheckpointError, load_checkpoint, save_checkpoint
@@ -25,6 +26,26 @@ from policies.llc.widen import term_slices
 
 FIRST_LAYER = "mlp.0"
 NORMALIZER_EPS = 1e-2  # rsl-rl's EmpiricalNormalization: (x - mean) / (std + eps)
+
+
+def checked_friction(c1: float, c2: float) -> tuple[float, float]:
+    """(C1, C2) if both are joint frictions a teacher may be told, else a ValueError."""
+    if not (0.0 <= c1 <= 1.0 and 0.0 <= c2 <= 5.0):
+        raise ValueError(f"C1 {c1}, C2 {c2}: expected 0..1 Nms/rad and 0..5 Nm")
+    return c1, c2
+
+
+def friction_columns(far_scan: bool) -> slice:
+    """The joint friction's (C1, C2) columns in the teacher's observation."""
+    return term_slices(layout.group_terms("teacher", far_scan))["actuator_friction"]
+
+
+def told_observation(teacher_obs: np.ndarray, far_scan: bool, values) -> np.ndarray:
+    """(n, teacher obs dim): the teacher's observations with every robot's joint friction
+    replaced by `values` (C1, C2): what the actor of a told PPO stage reads."""
+    told = teacher_obs.copy()
+    told[:, friction_columns(far_scan)] = values
+    return told
 
 
 def told_state_dict(state_dict: dict, columns: slice, values: torch.Tensor) -> dict:
@@ -43,15 +64,13 @@ def tell_joint_friction(teacher: Path, c1: float, c2: float, out: Path) -> dict:
     teacher, out = Path(teacher), Path(out)
     if out.resolve() == teacher.resolve():
         raise ValueError(f"--out {out}: that is the teacher; it would be overwritten")
-    if not (0.0 <= c1 <= 1.0 and 0.0 <= c2 <= 5.0):
-        raise ValueError(f"C1 {c1}, C2 {c2}: expected 0..1 Nms/rad and 0..5 Nm")
+    c1, c2 = checked_friction(c1, c2)
     payload = load_checkpoint(teacher, layout.expected_signature)
     arch = payload["architecture"]
     if arch.get("obs_group") != "teacher":
         raise CheckpointError(f"{teacher}: not a teacher checkpoint (its group is "
                               f"{arch.get('obs_group')!r})")
-    columns = term_slices(layout.group_terms("teacher", layout.far_scan_of(payload["layout"])))[
-        "actuator_friction"]
+    columns = friction_columns(layout.far_scan_of(payload["layout"]))
     weights = told_state_dict(payload["state_dict"], columns, torch.tensor([c1, c2]))
     meta_path = teacher.with_suffix(".json")
     meta = json.loads(meta_path.read_text()) if meta_path.is_file() else {}

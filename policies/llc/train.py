@@ -25,6 +25,7 @@ from policies.llc.config import LLCEnvConfig, known_reward_scales, reward_term_n
 from policies.llc.env import LLCEnv
 from policies.llc.posture import command_columns, height_columns
 from policies.llc.symmetry import log_mirror_error_cheaply
+from policies.llc.told import friction_columns, told_state_dict
 from sim.robot import constants as rc
 
 log = logging.getLogger(__name__)
@@ -159,13 +160,30 @@ def teacher_runner_cfg(cfg: TeacherTrainConfig) -> dict:
     critic = {"class_name": "MLPModel", **model_kwargs({**arch, "distribution": None})}
     return {
         "num_steps_per_env": cfg.num_steps_per_env, "save_interval": cfg.save_interval,
-        "obs_groups": {"actor": ["teacher"], "critic": ["teacher"]},
+        "obs_groups": {"actor": [actor_group(cfg)], "critic": ["teacher"]},
         "actor": {"class_name": "MLPModel", **model_kwargs(arch)}, "critic": critic,
         "algorithm": {**ppo_algorithm(cfg, cfg.entropy_coef),
                       "symmetry_cfg": {"data_augmentation_func": "policies.llc.symmetry:augment",
                                        "use_data_augmentation": True}
                       if cfg.symmetry_augmentation else None},
         "logger": "tensorboard", "check_for_nan": True}
+
+
+def actor_group(cfg: TeacherTrainConfig) -> str:
+    """The observation group the teacher's actor reads: its own, or told one joint friction
+    (the critic reads the teacher's own in either case)."""
+    return "teacher" if cfg.env.actor_told_friction is None else layout.TOLD_TEACHER_GROUP
+
+
+def exported_teacher_weights(policy_state: dict, cfg: TeacherTrainConfig) -> dict:
+    """The actor's weights as a teacher checkpoint holds them. A told actor's friction
+    columns are folded into its first layer at the told values (told.told_state_dict), so
+    the checkpoint acts as it was trained whatever friction it is shown."""
+    told = cfg.env.actor_told_friction
+    if told is None:
+        return policy_state
+    return told_state_dict(policy_state, friction_columns(cfg.env.far_scan),
+                           torch.tensor(told, dtype=torch.float32))
 
 
 def ppo_algorithm(cfg, entropy_coef: float) -> dict:
@@ -508,7 +526,8 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
         scale_action_std(r.alg.get_policy(), cfg.stage_std_scale)
 
     def export(r, progress):
-        save_checkpoint(out, r.alg.get_policy().state_dict(), arch,
+        weights = exported_teacher_weights(r.alg.get_policy().state_dict(), cfg)
+        save_checkpoint(out, weights, arch,
                         layout.layout_signature(cfg.env.gait_lateral_lift, cfg.env.far_scan),
                         {"kind": "llc_teacher", "command": command_line(),
                          "config": asdict(cfg), "curriculum": env.curriculum_state(),
@@ -698,11 +717,13 @@ def with_policy_layout_of(cfg, checkpoint_layout: dict):
 
 
 def with_settings_kept_from(cfg, checkpoint_config: dict, given: frozenset[str] | None):
-    """A copy of a train config that keeps the reward scales and the sideways-command share
-    of a checkpoint's config (its metadata's `config`), except those named in `given`
-    (reward term names, "lateral_probability"): the settings this sitting's caller chose.
-    `given=None` means the caller chose them all. Until the nineteenth sitting a sitting
-    that did not repeat `--reward` and `--lateral-share` trained on the defaults."""
+    """A copy of a train config that keeps the reward scales, the sideways-command share
+    and the actor's told joint friction of a checkpoint's config (its metadata's `config`),
+    except those named in `given` (reward term names, "lateral_probability",
+    "actor_told_friction"): the settings this sitting's caller chose. `given=None` means the
+    caller chose them all. Until the nineteenth sitting a sitting that did not repeat
+    `--reward` and `--lateral-share` trained on the defaults; a told actor shown each
+    robot's own friction would meet inputs it never learned from."""
     if given is None:
         return cfg
     env = checkpoint_config.get("env", {})
@@ -710,8 +731,10 @@ def with_settings_kept_from(cfg, checkpoint_config: dict, given: frozenset[str] 
                if k not in given}
     share = ({"lateral_probability": env["lateral_probability"]}
              if "lateral_probability" in env and "lateral_probability" not in given else {})
+    if env.get("actor_told_friction") is not None and "actor_told_friction" not in given:
+        share["actor_told_friction"] = tuple(env["actor_told_friction"])
     kept = with_overrides(cfg, rewards=replace(cfg.env.rewards, **rewards), **share)
-    differ = [f"{k}={v:g}" for k, v in {**rewards, **share}.items()
+    differ = [f"{k}={v}" for k, v in {**rewards, **share}.items()
               if v != getattr(cfg.env.rewards if k in rewards else cfg.env, k)]
     if differ:
         log.info("kept from the checkpoint (not given on this command line): %s",

@@ -1,16 +1,28 @@
 """`citynav train llc-tell`: a teacher told a fixed joint friction (policies/llc/told.py)."""
 
 import json
+from dataclasses import replace
 
 import numpy as np
+import pytest
 import torch
+from rsl_rl.models import MLPModel
+from tensordict import TensorDict
 from typer.testing import CliRunner
 
 from cli.main import app
 from policies.checkpoints import CHECKPOINT_DIR
 from policies.llc import layout
 from policies.llc.policy import LLCPolicy
-from policies.llc.told import told_state_dict
+from policies.llc.told import told_observation, told_state_dict
+from policies.llc.train import (
+    TeacherTrainConfig,
+    model_kwargs,
+    teacher_architecture,
+    train_teacher,
+    training_state_path,
+    with_overrides,
+)
 from policies.llc.widen import term_slices
 
 TEACHER = CHECKPOINT_DIR / "llc_teacher.pt"
@@ -59,3 +71,45 @@ def test_a_bad_telling_is_refused_and_writes_nothing(tmp_path):
         result = CliRunner().invoke(app, ["train", "llc-tell", *args, "--c2", "0.3"])
         assert result.exit_code != 0 and reason in result.stderr, result.stderr
     assert TEACHER.read_bytes() == before and not list(tmp_path.glob("*"))
+
+
+def test_told_observation_replaces_only_the_friction_columns():
+    obs = np.arange(2 * layout.TEACHER_OBS_DIM, dtype=float).reshape(2, -1)
+    told = told_observation(obs, False, (0.15, 0.45))
+    columns = term_slices(layout.group_terms("teacher"))["actuator_friction"]
+    assert (told[:, columns] == [0.15, 0.45]).all()
+    keep = np.ones(layout.TEACHER_OBS_DIM, dtype=bool)
+    keep[columns] = False
+    assert np.array_equal(told[:, keep], obs[:, keep]) and obs[0, columns.start] != 0.15
+
+
+@pytest.mark.slow
+def test_a_told_ppo_stage_exports_the_actor_it_trained_and_keeps_the_telling(tmp_path):
+    cfg = with_overrides(replace(TeacherTrainConfig(), iterations=2, save_interval=1,
+                                 num_steps_per_env=4), num_envs=8, num_threads=1,
+                         actor_told_friction=(0.15, 0.45))
+    out = tmp_path / "llc_teacher.pt"
+    train_teacher(cfg, tmp_path / "run", out)
+    state = torch.load(training_state_path(out), weights_only=False)["actor_state_dict"]
+    group = layout.TOLD_TEACHER_GROUP
+    actor = MLPModel(TensorDict({group: torch.zeros(1, layout.TEACHER_OBS_DIM)}, batch_size=[1]),
+                     {"actor": [group]}, "actor", layout.NUM_ACTIONS,
+                     **model_kwargs(teacher_architecture(cfg)))
+    actor.load_state_dict(state)
+    obs = np.random.default_rng(0).normal(size=(8, layout.TEACHER_OBS_DIM))
+    columns = term_slices(layout.group_terms("teacher"))["actuator_friction"]
+    obs[:, columns] = np.random.default_rng(1).uniform(0, 0.6, (8, 2))  # each robot its own
+    told = told_observation(obs, False, (0.15, 0.45))
+    trained = actor(TensorDict({group: torch.as_tensor(told, dtype=torch.float32)},
+                               batch_size=[8])).detach().numpy()
+    own = actor(TensorDict({group: torch.as_tensor(obs, dtype=torch.float32)},
+                           batch_size=[8])).detach().numpy()
+    assert np.abs(own - trained).max() > 0.005  # the same actor shown their own: not so
+    # the exported teacher, shown each robot's own friction, acts as the actor told it
+    assert np.abs(LLCPolicy(out, 8).act(obs) - trained).max() < 1e-5
+    # a sitting that goes on without --told-friction keeps the telling
+    more = replace(TeacherTrainConfig(), iterations=3, save_interval=1, num_steps_per_env=4)
+    train_teacher(with_overrides(more, num_envs=8, num_threads=1), tmp_path / "run", out,
+                  given=frozenset())
+    kept = json.loads(out.with_suffix(".json").read_text())["config"]["env"]
+    assert kept["actor_told_friction"] == [0.15, 0.45]
