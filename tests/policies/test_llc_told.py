@@ -13,6 +13,7 @@ from typer.testing import CliRunner
 from cli.main import app
 from policies.checkpoints import CHECKPOINT_DIR
 from policies.llc import layout
+from policies.llc.pick import pick_checkpoint
 from policies.llc.policy import LLCPolicy
 from policies.llc.told import told_observation, told_state_dict
 from policies.llc.train import (
@@ -107,6 +108,11 @@ def test_a_told_ppo_stage_exports_the_actor_it_trained_and_keeps_the_telling(tmp
     assert np.abs(own - trained).max() > 0.005  # the same actor shown their own: not so
     # the exported teacher, shown each robot's own friction, acts as the actor told it
     assert np.abs(LLCPolicy(out, 8).act(obs) - trained).max() < 1e-5
+    # ... and so does one of the run's checkpoints picked (llc-pick), folded as the export
+    last = max(int(f.stem.split("_")[1]) for f in (tmp_path / "run").glob("model_*.pt"))
+    picked = tmp_path / "picked" / "llc_teacher.pt"
+    pick_checkpoint(tmp_path / "run", last, out, picked)
+    assert np.abs(LLCPolicy(picked, 8).act(obs) - trained).max() < 1e-5
     # a sitting that goes on without --told-friction keeps the telling
     more = replace(TeacherTrainConfig(), iterations=3, save_interval=1, num_steps_per_env=4)
     train_teacher(with_overrides(more, num_envs=8, num_threads=1), tmp_path / "run", out,
