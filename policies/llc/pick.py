@@ -16,7 +16,7 @@ import torch
 
 from policies.checkpoints import CheckpointError, load_checkpoint, save_checkpoint
 from policies.llc import layout
-from policies.llc.told import friction_columns, told_state_dict
+from policies.llc.told import told_actor_weights
 
 # rsl-rl's runner state: the policy's weights under the teacher's or the student's key
 POLICY_KEYS = {"teacher": "actor_state_dict", "student": "student_state_dict"}
@@ -41,16 +41,6 @@ def policy_weights(path: Path, group: str, state: dict | None = None) -> dict:
     return state[key]
 
 
-def told_weights(weights: dict, meta: dict, signature: dict) -> dict:
-    """A told PPO run's actor as its exports hold it (train.exported_teacher_weights): its
-    friction columns folded in at the told values; any other policy's as they are."""
-    told = meta.get("config", {}).get("env", {}).get("actor_told_friction")
-    if told is None:
-        return weights
-    return told_state_dict(weights, friction_columns(layout.far_scan_of(signature)),
-                           torch.tensor(told, dtype=torch.float32))
-
-
 def pick_checkpoint(run_dir: Path, iteration: int, like: Path, out: Path) -> dict:
     """Write `out` (+ .json, + training state) from `run_dir/model_<iteration>.pt`."""
     from policies.llc.policy import LLCPolicy
@@ -71,7 +61,9 @@ def pick_checkpoint(run_dir: Path, iteration: int, like: Path, out: Path) -> dic
     except RuntimeError as err:
         raise CheckpointError(f"{source}: weights do not fit {like}: {err}") from err
     meta = json.loads(like.with_suffix(".json").read_text())
-    exported = told_weights(weights, meta, payload["layout"])
+    # a told PPO run's actor, folded as its exports are
+    exported = told_actor_weights(weights, meta.get("config", {}).get("env", {}).get(
+        "actor_told_friction"), layout.far_scan_of(payload["layout"]))
     # rsl-rl names a state after the last iteration it holds, counted from 0
     done = iteration + 1
     steps_per_iteration = meta["env_steps"] / meta["iterations"]

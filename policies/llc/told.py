@@ -48,6 +48,16 @@ def told_observation(teacher_obs: np.ndarray, far_scan: bool, values) -> np.ndar
     return told
 
 
+def told_actor_weights(weights: dict, told, far_scan: bool) -> dict:
+    """A told PPO run's actor (`told`: its run's actor_told_friction) as its checkpoints hold
+    it: the friction columns folded in at the told values, so that it acts as trained
+    whatever friction it is shown; an actor that was not told (`told` None) as it is."""
+    if told is None:
+        return weights
+    return told_state_dict(weights, friction_columns(far_scan),
+                           torch.tensor(told, dtype=torch.float32))
+
+
 def told_state_dict(state_dict: dict, columns: slice, values: torch.Tensor) -> dict:
     """The teacher's weights with the observation `columns` fixed at `values` (raw units)."""
     out = {k: v.clone() for k, v in state_dict.items()}

@@ -25,7 +25,7 @@ from policies.llc.config import LLCEnvConfig, known_reward_scales, reward_term_n
 from policies.llc.env import LLCEnv
 from policies.llc.posture import command_columns, height_columns
 from policies.llc.symmetry import log_mirror_error_cheaply
-from policies.llc.told import friction_columns, told_state_dict
+from policies.llc.told import told_actor_weights
 from sim.robot import constants as rc
 
 log = logging.getLogger(__name__)
@@ -173,17 +173,6 @@ def actor_group(cfg: TeacherTrainConfig) -> str:
     """The observation group the teacher's actor reads: its own, or told one joint friction
     (the critic reads the teacher's own in either case)."""
     return "teacher" if cfg.env.actor_told_friction is None else layout.TOLD_TEACHER_GROUP
-
-
-def exported_teacher_weights(policy_state: dict, cfg: TeacherTrainConfig) -> dict:
-    """The actor's weights as a teacher checkpoint holds them. A told actor's friction
-    columns are folded into its first layer at the told values (told.told_state_dict), so
-    the checkpoint acts as it was trained whatever friction it is shown."""
-    told = cfg.env.actor_told_friction
-    if told is None:
-        return policy_state
-    return told_state_dict(policy_state, friction_columns(cfg.env.far_scan),
-                           torch.tensor(told, dtype=torch.float32))
 
 
 def ppo_algorithm(cfg, entropy_coef: float) -> dict:
@@ -526,7 +515,8 @@ def train_teacher(cfg: TeacherTrainConfig, run_dir: Path, out: Path | None = Non
         scale_action_std(r.alg.get_policy(), cfg.stage_std_scale)
 
     def export(r, progress):
-        weights = exported_teacher_weights(r.alg.get_policy().state_dict(), cfg)
+        weights = told_actor_weights(r.alg.get_policy().state_dict(),
+                                     cfg.env.actor_told_friction, cfg.env.far_scan)
         save_checkpoint(out, weights, arch,
                         layout.layout_signature(cfg.env.gait_lateral_lift, cfg.env.far_scan),
                         {"kind": "llc_teacher", "command": command_line(),
