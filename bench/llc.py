@@ -20,6 +20,8 @@ randomization) on a terrain generated with a seed never used in training:
   level crossed by >= half of the robots (start 1.5 m from the edge; success = 2.5 m travelled
   without a fall), on success rates fitted non-increasing in the level, so that one level
   that a few robots fail does not hide the harder ones they cross; the counts per level too;
+  the same for stairs at 2 m/s, with the falls per level (where a fast command meets a
+  riser the robot cannot climb);
 - student-teacher gap (flat tracking, student minus teacher, on the same robots) and
   inference time.
 Every rollout draws its robots from its own seed, so that any two policies benched with the
@@ -46,6 +48,10 @@ FLAT_START_LEVEL = 2  # flat-ground rollouts start at y = 20 m, 60 m below the c
 FLAT_COLUMN_END = TILE  # x (m): the flat column (TYPES[0]) ends, the bumpy one begins
 # the fall-rate rollout: episodes of one random command each, and its section of the seed
 MIXED_EPISODES, MIXED_SECONDS, MIXED_SECTION = 100, 20.0, 2
+# stairs climbed at a fast command: 4 s is time to reach the top tread (2.5 m out) and
+# to start down the far side, not to drive off the tile
+FAST_STAIRS_SPEED, FAST_STAIRS_SECONDS, FAST_STAIRS_SECTION = 2.0, 4.0, 8
+CROSSED_M = 2.5  # m travelled from the tile centre: a crossing rollout's success
 
 
 def command_grid() -> np.ndarray:
@@ -295,18 +301,26 @@ def highest_level_crossed(crossed: np.ndarray, robots: np.ndarray) -> int:
     return int(np.flatnonzero(monotone_success(crossed, robots) >= 0.5).max(initial=-1))
 
 
-def _max_crossed(env, policy, kind: str, seconds: float, per_level: int, seed: list[int]
-                 ) -> tuple[float, list[int]]:
-    """The hardest level of `kind` crossed at 1 m/s (its parameter: m or deg), and the robots
-    that crossed each level."""
+def _max_crossed(env, policy, kind: str, seconds: float, per_level: int, seed: list[int],
+                 speed: float = 1.0) -> tuple[float, list[int], list[int]]:
+    """The hardest level of `kind` crossed at `speed` (its parameter: m or deg), and the
+    robots that crossed and that fell on each level."""
     n = env.num_envs
     levels = np.resize(np.repeat(np.arange(LEVELS), per_level), n)
     types = np.full(n, TYPES.index(kind))
-    log = rollout(env, policy, seconds, types, levels, np.tile([1.0, 0.0, 0.0], (n, 1)), seed)
-    ok = (log["fell_at"] == log["steps"]) & (log["travelled"] >= 2.5)
-    crossed = np.bincount(levels, weights=ok, minlength=LEVELS).astype(int)
+    log = rollout(env, policy, seconds, types, levels, np.tile([speed, 0.0, 0.0], (n, 1)), seed)
+    crossed, fell = crossed_and_fell_per_level(log, levels)
     best = highest_level_crossed(crossed, np.bincount(levels, minlength=LEVELS))
-    return (level_parameter(kind, best) if best >= 0 else 0.0), crossed.tolist()
+    return (level_parameter(kind, best) if best >= 0 else 0.0), crossed.tolist(), fell.tolist()
+
+
+def crossed_and_fell_per_level(log: dict, levels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(LEVELS,) robots of a crossing rollout that crossed (2.5 m travelled without a fall)
+    and that fell, per tile level; a robot neither stalled short of the distance."""
+    fell = log["fell_at"] < log["steps"]
+    crossed = ~fell & (log["travelled"] >= CROSSED_M)
+    return (np.bincount(levels, weights=crossed, minlength=LEVELS).astype(int),
+            np.bincount(levels, weights=fell, minlength=LEVELS).astype(int))
 
 
 def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
@@ -415,9 +429,16 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
             # sitting the slope tiles' names were swapped, and so were these two figures)
             ("max_slope_deg", "slope_down", 8.0, 1), ("max_slope_up_deg", "slope_up", 8.0, 1),
             ("max_stair_riser_m", "stairs_up", 8.0, 3)), start=3):
-        best, crossed = _max_crossed(env, policy, kind, duration, per_level, [seed, section])
+        best, crossed, _ = _max_crossed(env, policy, kind, duration, per_level, [seed, section])
         result[key] = round(best, digits)
         result["crossed_per_level"][kind] = crossed
+    # commanded fast at stairs it cannot climb, a robot falls where at 1 m/s it stalls at a
+    # riser: the held-back falls of the mixed rollout (forty-fifth sitting)
+    best, crossed, fell = _max_crossed(env, policy, "stairs_up", FAST_STAIRS_SECONDS, per_level,
+                                       [seed, FAST_STAIRS_SECTION], speed=FAST_STAIRS_SPEED)
+    result["max_stair_riser_fast_m"] = round(best, 3)
+    result["stairs_fast"] = {"speed_mps": FAST_STAIRS_SPEED, "crossed_per_level": crossed,
+                             "fell_per_level": fell}
 
     if teacher is not None:
         tlog = rollout(env, teacher, seconds, flat, flat_level, commands, [seed, 0],

@@ -8,6 +8,7 @@ from bench.llc import (
     FLAT_START_LEVEL,
     command_grid,
     cot_by_joint_friction,
+    crossed_and_fell_per_level,
     falls_by_cause,
     falls_by_command_speed,
     falls_by_speed_before,
@@ -187,6 +188,18 @@ def test_monotone_fit_pools_a_level_that_fewer_robots_cross_than_harder_ones():
     fit = monotone_success(crossed, robots)
     assert fit == pytest.approx([1.0, 1.0, 1.0, 0.9] + [0.75] * 6)
     assert highest_level_crossed(crossed, robots) == 9  # the first-below-half rule said 3
+
+
+def test_a_crossing_counts_robots_that_crossed_fell_or_stalled_per_level():
+    # six robots, two per level 0-2, 100 steps: level 0 both cross; level 1 one crosses and
+    # one stalls at a riser (no fall, 1.2 m); level 2 one falls after 3 m (not a crossing)
+    # and one falls at 1 m
+    levels = np.array([0, 0, 1, 1, 2, 2])
+    log = {"steps": 100, "fell_at": np.array([100, 100, 100, 100, 80, 30]),
+           "travelled": np.array([2.6, 4.0, 2.5, 1.2, 3.0, 1.0])}
+    crossed, fell = crossed_and_fell_per_level(log, levels)
+    assert crossed.tolist() == [2, 1, 0] + [0] * (LEVELS - 3)
+    assert fell.tolist() == [0, 0, 2] + [0] * (LEVELS - 3)
 
 
 def test_monotone_fit_keeps_a_real_limit_and_weights_levels_by_their_robots():
