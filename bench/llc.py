@@ -316,7 +316,7 @@ def _max_crossed(env, policy, kind: str, seconds: float, per_level: int, seed: l
 
 def crossed_and_fell_per_level(log: dict, levels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(LEVELS,) robots of a crossing rollout that crossed (2.5 m travelled without a fall)
-    and that fell, per tile level; a robot neither stalled short of the distance."""
+    and that fell, per tile level; a robot counted in neither stalled short of the distance."""
     fell = log["fell_at"] < log["steps"]
     crossed = ~fell & (log["travelled"] >= CROSSED_M)
     return (np.bincount(levels, weights=crossed, minlength=LEVELS).astype(int),
