@@ -119,6 +119,25 @@ def with_env_options(cfg, num_envs: int, lateral: float | None, flat: float | No
         fail(str(err))
 
 
+def given(**options) -> dict:
+    """The config changes of the options the command line gave (those not None)."""
+    return {field: value for field, value in options.items() if value is not None}
+
+
+def check_within(flag: str, value: float | None, low: float, high: float, *,
+                 above_low: bool = False, noun: str = "", unit: str = "") -> None:
+    """Fail the command with a one-line reason where a given option lies outside low..high
+    (`above_low`: low itself outside too)."""
+    if value is None or (low < value <= high if above_low else low <= value <= high):
+        return
+    span = f"above {low:g}, at most {high:g}" if above_low else f"{low:g} to {high:g}"
+    fail(f"{flag} {value}: expected {noun + ' ' if noun else ''}{span}{unit}")
+
+
+def path_text(path: Path | None) -> str | None:
+    return None if path is None else str(path)
+
+
 # rad of HFE at mid-swing; the knee bends twice that, and 0.8 already folds it by 1.6 rad
 MAX_LATERAL_LIFT = 0.8
 
@@ -179,15 +198,13 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
     cfg = with_overrides(TeacherTrainConfig(max_wall_s=max_hours * 3600), num_envs=num_envs,
                          far_scan=far_scan)
     changes = {}
+    check_within("--lateral-lift", lateral_lift, 0, MAX_LATERAL_LIFT, unit=" rad of HFE")
     try:
         scales = parse_scales(reward or [])
         cfg = with_reward_scales(cfg, scales)
         if hidden_dims is not None:
             changes["hidden_dims"] = parse_widths(hidden_dims)
         if lateral_lift is not None:
-            if not 0.0 <= lateral_lift <= MAX_LATERAL_LIFT:
-                raise ValueError(f"--lateral-lift {lateral_lift}: expected 0 to "
-                                 f"{MAX_LATERAL_LIFT} rad of HFE")
             cfg = with_overrides(cfg, gait_lateral_lift=lateral_lift)
         cfg = with_terrain_shares(with_lateral_share(cfg, lateral_share), flat_share,
                                   stairs_share)
@@ -195,22 +212,14 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
             cfg = with_overrides(cfg, actor_told_friction=parse_friction(told_friction))
     except ValueError as err:
         fail(str(err))
-    if iterations is not None:
-        changes["iterations"] = iterations
-    if learning_epochs is not None:
-        changes["num_learning_epochs"] = learning_epochs
-    if desired_kl is not None:
-        if desired_kl <= 0.0:
-            fail(f"--desired-kl {desired_kl}: expected a positive KL target")
-        changes["desired_kl"] = desired_kl
-    if std_scale is not None:
-        if new_stage_from is None:
-            fail("--std-scale: only a new stage (--new-stage-from) rescales its action std")
-        if not 0.0 < std_scale <= 1.0:
-            fail(f"--std-scale {std_scale}: expected a factor above 0, at most 1")
-        changes["stage_std_scale"] = std_scale
-    if hold_std:
-        changes["hold_std"] = True
+    if desired_kl is not None and desired_kl <= 0.0:
+        fail(f"--desired-kl {desired_kl}: expected a positive KL target")
+    if std_scale is not None and new_stage_from is None:
+        fail("--std-scale: only a new stage (--new-stage-from) rescales its action std")
+    check_within("--std-scale", std_scale, 0, 1, above_low=True, noun="a factor")
+    changes |= given(iterations=iterations, num_learning_epochs=learning_epochs,
+                     desired_kl=desired_kl, stage_std_scale=std_scale,
+                     hold_std=True if hold_std else None)
     cfg = replace(cfg, **changes)
     try:
         summary = train_teacher(cfg, run_dir or RUNS / "llc_teacher", out, resume=not fresh,
@@ -229,6 +238,9 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 flat_teacher: Annotated[Path | None, typer.Option(
                     "--flat-teacher", help="Labels on flat ground from this teacher checkpoint "
                     "(same layout as --teacher), the teacher's elsewhere.")] = None,
+                stairs_teacher: Annotated[Path | None, typer.Option(
+                    "--stairs-teacher", help="Labels over the stairs tiles from this teacher "
+                    "checkpoint (same layout as --teacher), also on their treads.")] = None,
                 new_stage_from: Annotated[Path | None, typer.Option(
                     "--new-stage-from", help="Start a new stage (its own wall-clock budget) "
                     "from this student checkpoint: its training state, or its weights with a "
@@ -273,32 +285,19 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
 
     cfg = with_env_options(StudentTrainConfig(max_wall_s=max_hours * 3600), num_envs, lateral_share,
                            flat_share, stairs_share)
-    changes = {}
-    if iterations is not None:
-        changes["iterations"] = iterations
-    if teacher is not None:
-        changes["teacher_checkpoint"] = str(teacher)
-    if flat_teacher is not None:
-        changes["flat_teacher_checkpoint"] = str(flat_teacher)
-    if learning_rate is not None:
-        changes["learning_rate"] = learning_rate
-    if learning_epochs is not None:
-        changes["num_learning_epochs"] = learning_epochs
-    if rollout_std is not None:
-        if not 0.0 < rollout_std <= 1.0:
-            fail(f"--rollout-std {rollout_std}: expected a std above 0, at most 1")
-        changes["rollout_std"] = rollout_std
-    for field, flag, value, low, high, unit in (
-            ("reconstruction_weight", "--reconstruction-weight", reconstruction_weight, 0, 10, ""),
-            ("fall_weight", "--fall-weight", fall_weight, 0, 100, ""),
-            ("fall_horizon_s", "--fall-horizon", fall_horizon, 0.02, 10, " s"),
-            ("teacher_driven_share", "--teacher-driven-share", teacher_driven_share, 0, 0.9,
-             ""),
-            ("posture_anchor", "--posture-anchor", posture_anchor, 0, 1, "")):
-        if value is not None:
-            if not low <= value <= high:
-                fail(f"{flag} {value}: expected {low:g} to {high:g}{unit}")
-            changes[field] = value
+    check_within("--rollout-std", rollout_std, 0, 1, above_low=True, noun="a std")
+    check_within("--reconstruction-weight", reconstruction_weight, 0, 10)
+    check_within("--fall-weight", fall_weight, 0, 100)
+    check_within("--fall-horizon", fall_horizon, 0.02, 10, unit=" s")
+    check_within("--teacher-driven-share", teacher_driven_share, 0, 0.9)
+    check_within("--posture-anchor", posture_anchor, 0, 1)
+    changes = given(iterations=iterations, teacher_checkpoint=path_text(teacher),
+                    flat_teacher_checkpoint=path_text(flat_teacher),
+                    stairs_teacher_checkpoint=path_text(stairs_teacher),
+                    learning_rate=learning_rate, num_learning_epochs=learning_epochs,
+                    rollout_std=rollout_std, reconstruction_weight=reconstruction_weight,
+                    fall_weight=fall_weight, fall_horizon_s=fall_horizon,
+                    teacher_driven_share=teacher_driven_share, posture_anchor=posture_anchor)
     if changes.get("posture_anchor", 0) > 0 and changes.get("teacher_driven_share", 0) <= 0:
         fail("--posture-anchor needs --teacher-driven-share above 0: the teacher-driven "
              "robots' flat ground shows the posture it anchors to")
@@ -345,21 +344,12 @@ def llc_finetune(student: Annotated[Path, typer.Argument(help="Student checkpoin
 
     cfg = with_env_options(FinetuneConfig(max_wall_s=max_hours * 3600), num_envs, lateral_share,
                            flat_share, stairs_share)
-    changes = {}
-    if iterations is not None:
-        changes["iterations"] = iterations
-    if critic_teacher is not None:
-        changes["critic_teacher_checkpoint"] = str(critic_teacher)
-    if learning_rate is not None:
-        if not 0.0 < learning_rate <= 1e-2:
-            fail(f"--learning-rate {learning_rate}: expected above 0, at most 0.01")
-        changes["learning_rate"] = learning_rate
-    if learning_epochs is not None:
-        changes["num_learning_epochs"] = learning_epochs
-    if std_scale is not None:
-        if not 0.0 < std_scale <= 2.0:
-            fail(f"--std-scale {std_scale}: expected a factor above 0, at most 2")
-        changes["std_scale"] = std_scale
+    check_within("--learning-rate", learning_rate, 0, 1e-2, above_low=True)
+    check_within("--std-scale", std_scale, 0, 2, above_low=True, noun="a factor")
+    changes = given(iterations=iterations,
+                    critic_teacher_checkpoint=path_text(critic_teacher),
+                    learning_rate=learning_rate, num_learning_epochs=learning_epochs,
+                    std_scale=std_scale)
     if changes:
         cfg = replace(cfg, **changes)
     out = out or RUNS / "llc_finetune" / "llc_student.pt"

@@ -296,6 +296,12 @@ class LLCEnv(VecEnv):
         self.curriculum.load_state(state["terrain"])
         self.command_scale = float(state["command_scale"])
 
+    def over_tile_types(self, columns: tuple[int, ...]) -> np.ndarray:
+        """(n,) bool: the robots whose base is over a tile of one of the terrain `columns`
+        (indices into TYPES) now; a robot leaves its spawn tile within seconds."""
+        base_xy = self.qpos[:, self.index.base_qpos_adr:self.index.base_qpos_adr + 2]
+        return np.isin(self.terrain.type_at(base_xy), columns)
+
     def evaluate(self, types: np.ndarray, levels: np.ndarray, commands: np.ndarray | None,
                  seed: int | list[int] | None = None, yaws: np.ndarray | None = None) -> None:
         """Reset every robot onto the given tiles, with fixed commands (None: random ones) and

@@ -128,6 +128,14 @@ class Terrain:
         return np.stack([(np.asarray(type_index) + 0.5) * TILE,
                          (np.asarray(level) + 0.5) * TILE], axis=-1)
 
+    def type_at(self, xy: np.ndarray) -> np.ndarray:
+        """(...,) column (index into TYPES) of the tile under (..., 2) map points; -1 on the
+        border."""
+        cell = np.floor(np.asarray(xy) / TILE).astype(int)
+        column, row = cell[..., 0], cell[..., 1]
+        inside = (column >= 0) & (column < len(TYPES)) & (row >= 0) & (row < LEVELS)
+        return np.where(inside, column, -1)
+
     def height(self, xy: np.ndarray) -> np.ndarray:
         """Bilinear terrain height at (..., 2) map points."""
         g = (np.asarray(xy) - self.origin) / RESOLUTION - 0.5

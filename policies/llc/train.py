@@ -22,7 +22,7 @@ from policies.checkpoints import CHECKPOINT_DIR, CheckpointError, load_checkpoin
 from policies.llc import layout
 from policies.llc.belief import RECONSTRUCTED_TERMS, reconstruction_columns
 from policies.llc.config import LLCEnvConfig, known_reward_scales, reward_term_names
-from policies.llc.env import LLCEnv
+from policies.llc.env import STAIRS_COLUMNS, LLCEnv
 from policies.llc.posture import command_columns, height_columns
 from policies.llc.symmetry import log_mirror_error_cheaply
 from policies.llc.told import told_actor_weights
@@ -119,6 +119,9 @@ class StudentTrainConfig:
     # Labels on flat ground from this teacher instead (policies/llc/two_teachers.py): one
     # that drives flat ground cheaper, the configured one labelling the rest
     flat_teacher_checkpoint: str | None = None
+    # Labels over the stairs tiles from this teacher (policies/llc/two_teachers.py), also
+    # where the flat-ground teacher would label their treads
+    stairs_teacher_checkpoint: str | None = None
     stagger_episode_starts: bool = True  # as in TeacherTrainConfig
     env: LLCEnvConfig = field(default_factory=LLCEnvConfig)
 
@@ -540,6 +543,7 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
     torch.set_num_threads(1)
     teacher_path = Path(cfg.teacher_checkpoint)
     teacher = load_checkpoint(teacher_path, layout.expected_signature)
+    second_teachers = _load_second_teachers(cfg, teacher)  # before the run folder is touched
     # the student acts through its teacher's gait prior and sees its height scan
     cfg = with_policy_layout_of(cfg, teacher["layout"])
     if not resume:
@@ -582,7 +586,7 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         set_rollout_std(runner.alg.get_policy(), cfg.rollout_std)
     arch = student_architecture(cfg)
     teacher_iterations = checkpoint_metadata(teacher_path).get("iterations")
-    labels = _flat_ground_labels(runner, cfg, teacher)
+    labels = _install_second_teachers(runner, env, cfg, second_teachers)
 
     def distil_from_the_configured_teacher(r):
         # a training state holds the teacher it was distilled from; a resumed student learns
@@ -596,16 +600,16 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
         set_rollout_std(r.alg.get_policy(), cfg.rollout_std)
 
     def export(r, progress):
-        if labels is not None:
-            log.info("labels from the flat-ground teacher since the last export: %.1f %%",
-                     100 * labels.take_flat_share())
+        for role, split in labels.items():
+            log.info("labels from the %s teacher since the last export: %.1f %%", role,
+                     100 * split.take_other_share())
         save_checkpoint(out, r.alg.get_policy().state_dict(), arch,
                         layout.layout_signature(cfg.env.gait_lateral_lift, cfg.env.far_scan),
                         {"kind": "llc_student", "command": command_line(),
                          "config": asdict(cfg), "teacher": cfg.teacher_checkpoint,
                          "teacher_iterations": teacher_iterations, **progress,
-                         **({"flat_teacher": cfg.flat_teacher_checkpoint}
-                            if labels is not None else {}),
+                         **{f"{role}_teacher": path for role, path in
+                            _second_teacher_paths(cfg).items()},
                          **({"earlier_stages": stages} if stages else {})})
 
     return train_in_chunks(runner, cfg, run_dir, out, export, resume, seed,
@@ -614,17 +618,40 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
                            seed_starts_a_stage=seed is not None)
 
 
-def _flat_ground_labels(runner, cfg: StudentTrainConfig, teacher: dict):
-    """The FlatGroundTeacher put into the runner where cfg names a flat-ground teacher."""
-    if cfg.flat_teacher_checkpoint is None:
-        return None
-    from policies.llc.two_teachers import install_flat_ground_teacher
+def _second_teacher_paths(cfg: StudentTrainConfig) -> dict[str, str]:
+    """The teachers besides --teacher that cfg names, by role ("flat", "stairs")."""
+    return {role: path for role, path in (("flat", cfg.flat_teacher_checkpoint),
+                                          ("stairs", cfg.stairs_teacher_checkpoint))
+            if path is not None}
 
-    flat_path = Path(cfg.flat_teacher_checkpoint)
-    flat = load_checkpoint(flat_path, layout.expected_signature)
-    log.info("labels on flat ground from %s (%s iterations)", flat_path,
-             checkpoint_metadata(flat_path).get("iterations"))
-    return install_flat_ground_teacher(runner.alg, flat, teacher, flat_path, cfg.env.far_scan)
+
+def _load_second_teachers(cfg: StudentTrainConfig, teacher: dict) -> dict[str, tuple]:
+    """{role: (path, loaded checkpoint)} of the teachers cfg names besides --teacher, each
+    checked to act through the teacher's network and layout."""
+    from policies.llc.two_teachers import check_fits_teacher
+
+    loaded = {}
+    for role, path in _second_teacher_paths(cfg).items():
+        loaded[role] = (path, load_checkpoint(Path(path), layout.expected_signature))
+        check_fits_teacher(loaded[role][1], teacher, path)
+    return loaded
+
+
+def _install_second_teachers(runner, env: LLCEnv, cfg: StudentTrainConfig,
+                             loaded: dict[str, tuple]) -> dict:
+    """The SplitTeachers put into the runner for the loaded second teachers, by role; the
+    stairs one is put in last, so it labels the stairs tiles' flat treads too."""
+    from policies.llc import two_teachers
+
+    picks = {"flat": two_teachers.on_flat_ground(cfg.env.far_scan),
+             "stairs": two_teachers.over_tiles(env, STAIRS_COLUMNS)}
+    splits = {}
+    for role, (path, checkpoint) in loaded.items():
+        log.info("%s labels from %s (%s iterations)", role, path,
+                 checkpoint_metadata(Path(path)).get("iterations"))
+        splits[role] = two_teachers.install_second_teacher(runner.alg, checkpoint, path,
+                                                           picks[role])
+    return splits
 
 
 def _student_scan_widening(source: Path, far_scan: bool) -> tuple | None:

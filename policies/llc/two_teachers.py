@@ -1,4 +1,4 @@
-"""Distillation labels from two teachers: one for flat ground, the other for the rest.
+"""Distillation labels from two teachers, each where it is the better one.
 
 Teachers good at different places: the thirtieth sitting's held-std teacher
 (`candidates/thirtieth`) drives flat ground at COT 0.099 / 0.095 but fell 8 times in 200
@@ -11,9 +11,15 @@ Where is flat ground: the teacher observation's own wheel rings (0.48 m around e
 whose heights are `base_z - terrain_z - nominal` and so all equal on a plane, whatever the
 base's pitch and roll. A step or a stair edge enters the rings 0.3 s before a front wheel
 meets it at 1.5 m/s, so the rough-ground teacher labels every approach to an edge.
+
+Where are the stairs: the tile under each robot's base, from the environment's state (the
+forty-fifth sitting's teacher climbs stairs at speed without the held-back falls, but falls
+more on steps and slopes than the told teacher: the forty-sixth sitting's student, labelled
+by it on all rough ground, took both). Stairs and steps read alike in the wheel rings.
 """
 
 import copy
+from collections.abc import Callable
 
 import torch
 from torch import nn
@@ -35,49 +41,68 @@ def flat_ground(teacher_obs: torch.Tensor, far_scan: bool = False,
     return heights.amax(dim=1) - heights.amin(dim=1) <= tolerance
 
 
-class FlatGroundTeacher(nn.Module):
-    """Actions of `flat` for the robots on flat ground, of `rough` for the others.
+class SplitTeacher(nn.Module):
+    """Actions of `other` for the robots that `picks(obs)` names, of `own` for the rest.
 
     Stands in for rsl-rl Distillation's `teacher` (called on the observation TensorDict,
-    reset on dones); `rough` stays the algorithm's own teacher, which it saves and loads.
-    `flat_share` is the share of the labels from `flat` since the last `take_flat_share`."""
+    reset on dones); `own` may itself be a SplitTeacher. `take_other_share` is the share of
+    the labels from `other` since its last call."""
 
-    def __init__(self, rough: nn.Module, flat: nn.Module, far_scan: bool = False):
+    def __init__(self, own: nn.Module, other: nn.Module,
+                 picks: Callable[[object], torch.Tensor]):
         super().__init__()
-        self.rough, self.flat, self.far_scan = rough, flat, far_scan
-        self._flat_labels = self._labels = 0
+        self.own, self.other, self.picks = own, other, picks
+        self._other_labels = self._labels = 0
 
     def forward(self, obs) -> torch.Tensor:
-        on_flat = flat_ground(obs["teacher"], self.far_scan)
-        self._flat_labels += int(on_flat.sum())
-        self._labels += on_flat.numel()
-        return torch.where(on_flat[:, None], self.flat(obs), self.rough(obs))
+        picked = self.picks(obs)
+        self._other_labels += int(picked.sum())
+        self._labels += picked.numel()
+        return torch.where(picked[:, None], self.other(obs), self.own(obs))
 
     def reset(self, dones=None) -> None:
-        self.rough.reset(dones)
-        self.flat.reset(dones)
+        self.own.reset(dones)
+        self.other.reset(dones)
 
-    def take_flat_share(self) -> float:
-        share = self._flat_labels / max(self._labels, 1)
-        self._flat_labels = self._labels = 0
+    def take_other_share(self) -> float:
+        share = self._other_labels / max(self._labels, 1)
+        self._other_labels = self._labels = 0
         return share
 
 
-def install_flat_ground_teacher(alg, flat_checkpoint: dict, teacher_checkpoint: dict,
-                                flat_path, far_scan: bool) -> FlatGroundTeacher:
-    """Put a FlatGroundTeacher into rsl-rl's Distillation `alg`: its own teacher labels rough
-    ground, a copy of it with `flat_checkpoint`'s weights flat ground. The two checkpoints
-    (loaded payloads) must share architecture and layout: one student imitates both."""
+def on_flat_ground(far_scan: bool) -> Callable[[object], torch.Tensor]:
+    """`picks` of the flat-ground teacher: the robots whose wheel rings read flat."""
+    return lambda obs: flat_ground(obs["teacher"], far_scan)
+
+
+def over_tiles(env, columns: tuple[int, ...]) -> Callable[[object], torch.Tensor]:
+    """`picks` of a teacher for some terrain types: the robots of the LLCEnv `env` whose
+    base is over a tile of those columns now (the labels are taken on the state that the
+    observation was made of)."""
+    return lambda obs: torch.from_numpy(env.over_tile_types(columns))
+
+
+def check_fits_teacher(checkpoint: dict, teacher_checkpoint: dict, path) -> None:
+    """Refuse a second teacher (a loaded payload) whose architecture or layout differs from
+    the teacher's: one student imitates both."""
     for key in ("architecture", "layout"):
-        if flat_checkpoint[key] != teacher_checkpoint[key]:
-            raise CheckpointError(f"{flat_path}: its {key} differs from the teacher's: the "
-                                  f"flat-ground teacher acts through the same layout and "
-                                  f"network as the teacher")
-    flat = copy.deepcopy(alg._raw_teacher)
+        if checkpoint[key] != teacher_checkpoint[key]:
+            raise CheckpointError(f"{path}: its {key} differs from the teacher's: a second "
+                                  f"teacher acts through the same layout and network as the "
+                                  f"teacher")
+
+
+def install_second_teacher(alg, checkpoint: dict, path,
+                           picks: Callable[[object], torch.Tensor]) -> SplitTeacher:
+    """Put a SplitTeacher into rsl-rl's Distillation `alg`: `checkpoint`'s weights (a loaded
+    payload that passed check_fits_teacher) in a copy of alg's own teacher label the robots
+    `picks` names, what labelled before the rest. Alg's own teacher stays the one it saves
+    and loads."""
+    other = copy.deepcopy(alg._raw_teacher)
     try:
-        flat.load_state_dict(flat_checkpoint["state_dict"], strict=True)
+        other.load_state_dict(checkpoint["state_dict"], strict=True)
     except RuntimeError as err:
-        raise CheckpointError(f"{flat_path}: weights do not fit the teacher: {err}") from err
-    flat.eval()
-    alg.teacher = FlatGroundTeacher(alg._raw_teacher, flat, far_scan)
+        raise CheckpointError(f"{path}: weights do not fit the teacher: {err}") from err
+    other.eval()
+    alg.teacher = SplitTeacher(alg.teacher, other, picks)
     return alg.teacher

@@ -51,6 +51,8 @@ def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     (["--fall-horizon", "0"], "--fall-horizon 0.0: expected 0.02 to 10 s"),
     (["--posture-anchor", "1.5"], "--posture-anchor 1.5: expected 0 to 1"),
     (["--posture-anchor", "0.5"], "--posture-anchor needs --teacher-driven-share above 0"),
+    (["--stairs-teacher", "missing.pt"], "missing.pt: checkpoint not found"),
+    (["--flat-teacher", "missing.pt"], "missing.pt: checkpoint not found"),
 ])
 def test_bad_student_options_are_refused(tmp_path, args, reason):
     result = CliRunner().invoke(app, ["train", "llc-student", "--run-dir", str(tmp_path / "run"),
