@@ -171,8 +171,9 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                     "(default 0.01, the paper's).")] = None,
                 std_scale: Annotated[float | None, typer.Option(
                     "--std-scale", help="With --new-stage-from: start the stage with its "
-                    "source's action std times this (0 to 1; default 1). PPO improves the "
-                    "policy with that exploration noise on.")] = None,
+                    "source's action std times this (above 0, at most 3; default 1): under 1 "
+                    "to drift less, over 1 to explore a new gait. PPO improves the policy "
+                    "with that exploration noise on.")] = None,
                 hold_std: Annotated[bool, typer.Option(
                     "--hold-std", help="Keep the action std where the run has it (not "
                     "learned); give it again on resuming.")] = False,
@@ -216,7 +217,7 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         fail(f"--desired-kl {desired_kl}: expected a positive KL target")
     if std_scale is not None and new_stage_from is None:
         fail("--std-scale: only a new stage (--new-stage-from) rescales its action std")
-    check_within("--std-scale", std_scale, 0, 1, above_low=True, noun="a factor")
+    check_within("--std-scale", std_scale, 0, 3, above_low=True, noun="a factor")
     changes |= given(iterations=iterations, num_learning_epochs=learning_epochs,
                      desired_kl=desired_kl, stage_std_scale=std_scale,
                      hold_std=True if hold_std else None)

@@ -31,6 +31,8 @@ def test_reward_scales_and_widths_parse():
     (["--desired-kl", "0"], "--desired-kl 0.0: expected a positive KL target"),
     (["--std-scale", "0.5"], "--std-scale: only a new stage (--new-stage-from)"),
     (["--new-stage-from", "t0.pt", "--std-scale", "0"], "--std-scale 0.0: expected a factor"),
+    (["--new-stage-from", "t0.pt", "--std-scale", "3.5"],
+     "--std-scale 3.5: expected a factor above 0, at most 3"),
 ])
 def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     result = CliRunner().invoke(app, ["train", "llc-teacher", "--run-dir", str(tmp_path / "run"),
