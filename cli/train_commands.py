@@ -32,6 +32,9 @@ StairsShare = Annotated[float | None, typer.Option(
     "--stairs-share", help="Share of the terrain resets drawn onto the stairs on top of the "
     "terrain filter's own, spread by its weights (default 0; like --flat-share, give it again "
     "on resuming).")]
+StepsShare = Annotated[float | None, typer.Option(
+    "--steps-share", help="Share of the terrain resets drawn onto the step tiles (up and "
+    "down), as --stairs-share (default 0; give it again on resuming).")]
 
 
 def parse_scales(pairs: list[str]) -> dict[str, float]:
@@ -89,32 +92,33 @@ def with_lateral_share(cfg, share: float | None):
     return with_overrides(cfg, lateral_probability=_checked_share("--lateral-share", share))
 
 
-def with_terrain_shares(cfg, flat: float | None, stairs: float | None = None):
-    """A copy of a train config whose terrain resets go onto flat ground and onto the stairs
-    this much more."""
-    shares = {}
-    if flat is not None:
-        shares["flat_share"] = _checked_share("--flat-share", flat)
-    if stairs is not None:
-        shares["stairs_share"] = _checked_share("--stairs-share", stairs)
+def with_terrain_shares(cfg, flat: float | None, stairs: float | None = None,
+                        steps: float | None = None):
+    """A copy of a train config whose terrain resets go onto flat ground, onto the stairs and
+    onto the steps this much more."""
+    given = {"flat_share": ("--flat-share", flat), "stairs_share": ("--stairs-share", stairs),
+             "steps_share": ("--steps-share", steps)}
+    shares = {key: _checked_share(option, share) for key, (option, share) in given.items()
+              if share is not None}
     if not shares:
         return cfg
     from policies.llc.train import with_overrides
     curriculum = replace(cfg.env.curriculum, **shares)
-    if curriculum.flat_share + curriculum.stairs_share > 1.0:
-        raise ValueError(f"--flat-share {curriculum.flat_share} and --stairs-share "
-                         f"{curriculum.stairs_share}: expected at most 1 together")
+    if curriculum.drawn_shares() > 1.0:
+        raise ValueError(f"--flat-share {curriculum.flat_share}, --stairs-share "
+                         f"{curriculum.stairs_share} and --steps-share "
+                         f"{curriculum.steps_share}: expected at most 1 together")
     return with_overrides(cfg, curriculum=curriculum)
 
 
 def with_env_options(cfg, num_envs: int, lateral: float | None, flat: float | None,
-                     stairs: float | None):
+                     stairs: float | None, steps: float | None):
     """A train config with the command line's robot count, sideways share and terrain
     shares; a bad share fails the command with a one-line reason."""
     from policies.llc.train import with_overrides
     try:
         return with_terrain_shares(with_lateral_share(with_overrides(cfg, num_envs=num_envs),
-                                                      lateral), flat, stairs)
+                                                      lateral), flat, stairs, steps)
     except ValueError as err:
         fail(str(err))
 
@@ -166,6 +170,7 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
                 stairs_share: StairsShare = None,
+                steps_share: StepsShare = None,
                 desired_kl: Annotated[float | None, typer.Option(
                     "--desired-kl", help="KL target of PPO's adaptive learning rate "
                     "(default 0.01, the paper's).")] = None,
@@ -208,7 +213,7 @@ def llc_teacher(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
         if lateral_lift is not None:
             cfg = with_overrides(cfg, gait_lateral_lift=lateral_lift)
         cfg = with_terrain_shares(with_lateral_share(cfg, lateral_share), flat_share,
-                                  stairs_share)
+                                  stairs_share, steps_share)
         if told_friction is not None:
             cfg = with_overrides(cfg, actor_told_friction=parse_friction(told_friction))
     except ValueError as err:
@@ -242,6 +247,10 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 stairs_teacher: Annotated[Path | None, typer.Option(
                     "--stairs-teacher", help="Labels over the stairs tiles from this teacher "
                     "checkpoint (same layout as --teacher), also on their treads.")] = None,
+                steps_teacher: Annotated[Path | None, typer.Option(
+                    "--steps-teacher", help="Labels over the step tiles from this teacher "
+                    "checkpoint (same layout as --teacher) where the wheel rings read an "
+                    "edge, not on the tiles' flat ground.")] = None,
                 new_stage_from: Annotated[Path | None, typer.Option(
                     "--new-stage-from", help="Start a new stage (its own wall-clock budget) "
                     "from this student checkpoint: its training state, or its weights with a "
@@ -279,13 +288,14 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
                 lateral_share: LateralShare = None,
                 flat_share: FlatShare = None,
                 stairs_share: StairsShare = None,
+                steps_share: StepsShare = None,
                 as_json: JsonOption = False) -> None:
     """GRU student distilled from the teacher with DAgger on noisy observations."""
     from policies.checkpoints import CheckpointError
     from policies.llc.train import StudentTrainConfig, train_student
 
     cfg = with_env_options(StudentTrainConfig(max_wall_s=max_hours * 3600), num_envs, lateral_share,
-                           flat_share, stairs_share)
+                           flat_share, stairs_share, steps_share)
     check_within("--rollout-std", rollout_std, 0, 1, above_low=True, noun="a std")
     check_within("--reconstruction-weight", reconstruction_weight, 0, 10)
     check_within("--fall-weight", fall_weight, 0, 100)
@@ -295,6 +305,7 @@ def llc_student(iterations: Iterations = None, num_envs: Envs = 512, max_hours: 
     changes = given(iterations=iterations, teacher_checkpoint=path_text(teacher),
                     flat_teacher_checkpoint=path_text(flat_teacher),
                     stairs_teacher_checkpoint=path_text(stairs_teacher),
+                    steps_teacher_checkpoint=path_text(steps_teacher),
                     learning_rate=learning_rate, num_learning_epochs=learning_epochs,
                     rollout_std=rollout_std, reconstruction_weight=reconstruction_weight,
                     fall_weight=fall_weight, fall_horizon_s=fall_horizon,
@@ -338,13 +349,14 @@ def llc_finetune(student: Annotated[Path, typer.Argument(help="Student checkpoin
                  lateral_share: LateralShare = None,
                  flat_share: FlatShare = None,
                  stairs_share: StairsShare = None,
+                 steps_share: StepsShare = None,
                  as_json: JsonOption = False) -> None:
     """PPO on the distilled student, on its own noisy observations, with the teacher's critic."""
     from policies.checkpoints import CheckpointError
     from policies.llc.finetune import FinetuneConfig, finetune_student
 
     cfg = with_env_options(FinetuneConfig(max_wall_s=max_hours * 3600), num_envs, lateral_share,
-                           flat_share, stairs_share)
+                           flat_share, stairs_share, steps_share)
     check_within("--learning-rate", learning_rate, 0, 1e-2, above_low=True)
     check_within("--std-scale", std_scale, 0, 2, above_low=True, noun="a factor")
     changes = given(iterations=iterations,

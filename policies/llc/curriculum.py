@@ -52,16 +52,26 @@ class CurriculumConfig:
     # their levels of 8-12 cm risers 1.5 % together, and 11 of the committed student's 23
     # falls in 600 bench episodes came on stairs (thirty-fourth sitting). Off by default.
     stairs_share: float = 0.0
+    # Share drawn onto the step columns alike. Six of the forty-eighth sitting's student's seven
+    # falls in 600 came on step tiles at commands of 2 m/s or more, and its told teacher fell
+    # there as often (forty-ninth sitting). Off by default.
+    steps_share: float = 0.0
+
+    def drawn_shares(self) -> float:
+        return self.flat_share + self.stairs_share + self.steps_share
 
 
 class TerrainCurriculum:
     def __init__(self, num_types: int, num_levels: int, config: CurriculumConfig | None = None,
-                 seed: int = 0, stairs_columns: tuple[int, ...] = ()):
+                 seed: int = 0, stairs_columns: tuple[int, ...] = (),
+                 steps_columns: tuple[int, ...] = ()):
         self.cfg = config or CurriculumConfig()
-        if self.cfg.flat_share + self.cfg.stairs_share > 1.0:
-            raise ValueError(f"flat share {self.cfg.flat_share} and stairs share "
-                             f"{self.cfg.stairs_share}: together at most 1")
+        if self.cfg.drawn_shares() > 1.0:
+            raise ValueError(f"flat share {self.cfg.flat_share}, stairs share "
+                             f"{self.cfg.stairs_share} and steps share "
+                             f"{self.cfg.steps_share}: together at most 1")
         self.stairs_columns = list(stairs_columns)
+        self.steps_columns = list(steps_columns)
         self.success = np.full((num_types, num_levels), np.nan)
         self.rng = np.random.default_rng(seed)
         self.episodes = 0  # finished episodes folded in so far
@@ -97,21 +107,23 @@ class TerrainCurriculum:
     def probabilities(self) -> np.ndarray:
         """(types, levels) probability of each tile for a reset: the filter's weights, with
         exploration over the open tiles and, past the warm-up, `flat_share` on the flat column
-        and `stairs_share` on the stairs columns."""
+        and `stairs_share` / `steps_share` on the stairs / step columns."""
         w, open_, cfg = self.weights(), self.open_tiles(), self.cfg
         p = (1 - cfg.exploration) * w / w.sum() + cfg.exploration * open_ / open_.sum()
-        stairs_share = cfg.stairs_share if self.stairs_columns else 0.0
-        if self.warming_up() or cfg.flat_share + stairs_share == 0.0:
+        if self.warming_up():
             return p
-        flat, stairs = np.zeros_like(p), np.zeros_like(p)
+        flat = np.zeros_like(p)
         flat[0] = open_[0] / open_[0].sum()
-        stairs[self.stairs_columns] = w[self.stairs_columns]
-        if stairs.sum() == 0.0:  # every stairs tile at weight 0: the share stays with the filter
-            stairs_share = 0.0
-        else:
-            stairs /= stairs.sum()
-        return ((1 - cfg.flat_share - stairs_share) * p + cfg.flat_share * flat
-                + stairs_share * stairs)
+        drawn = [(cfg.flat_share, flat)]
+        for share, columns in ((cfg.stairs_share, self.stairs_columns),
+                               (cfg.steps_share, self.steps_columns)):
+            group = np.zeros_like(p)
+            group[columns] = w[columns]
+            # a terrain without these columns, or all of them at weight 0: the share stays
+            # with the filter
+            if share > 0.0 and group.sum() > 0.0:
+                drawn.append((share, group / group.sum()))
+        return (1 - sum(share for share, _ in drawn)) * p + sum(share * d for share, d in drawn)
 
     def sample(self, n: int) -> tuple[np.ndarray, np.ndarray]:
         """(types, levels) for n resets."""

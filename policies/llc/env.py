@@ -22,6 +22,7 @@ from policies.llc.terrain import (
     LEVELS,
     ROLLABLE_TYPES,
     STAIRS_TYPES,
+    STEP_TYPES,
     TILE,
     TYPES,
     Terrain,
@@ -62,6 +63,7 @@ def sample_commands(rng: np.random.Generator, k: int, scale: float, cfg: LLCEnvC
 
 
 STAIRS_COLUMNS = tuple(TYPES.index(t) for t in STAIRS_TYPES)
+STEP_COLUMNS = tuple(TYPES.index(t) for t in STEP_TYPES)
 SUCCESS_FILTER = 0.2  # weight of a new velocity sample in the filtered velocity (50 Hz)
 
 
@@ -96,7 +98,7 @@ class LLCEnv(VecEnv):
                                         for leg in rc.LEGS])
         self.actuators = ActuatorModel(c.num_envs)
         self.curriculum = TerrainCurriculum(len(TYPES), LEVELS, c.curriculum, c.seed,
-                                            STAIRS_COLUMNS)
+                                            STAIRS_COLUMNS, STEP_COLUMNS)
         n = c.num_envs
         self.episode_length_buf = torch.zeros(n, dtype=torch.long)
         # steps since each robot's reset; episode_length_buf may start at random lengths

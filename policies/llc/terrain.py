@@ -32,6 +32,7 @@ BORDER = 8.0  # flat margin around the grid, m
 RESOLUTION = 0.1  # m per heightfield sample
 HFIELD_TYPES = ("bumpy", "slope_down", "slope_up")
 STAIRS_TYPES = ("stairs_up", "stairs_down")  # curriculum.stairs_share
+STEP_TYPES = ("step_up", "step_down")  # curriculum.steps_share
 # ground where a lifted wheel is never needed (reward/unprompted_stepping, wheel_split):
 # bumps throw the wheels up, and on steep descents a leg lifted to brace may be the safe
 # gait (with the slopes counted, the sixteenth sitting's pair lost the 20 deg descent)

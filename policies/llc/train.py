@@ -22,7 +22,7 @@ from policies.checkpoints import CHECKPOINT_DIR, CheckpointError, load_checkpoin
 from policies.llc import layout
 from policies.llc.belief import RECONSTRUCTED_TERMS, reconstruction_columns
 from policies.llc.config import LLCEnvConfig, known_reward_scales, reward_term_names
-from policies.llc.env import STAIRS_COLUMNS, LLCEnv
+from policies.llc.env import STAIRS_COLUMNS, STEP_COLUMNS, LLCEnv
 from policies.llc.posture import command_columns, height_columns
 from policies.llc.symmetry import log_mirror_error_cheaply
 from policies.llc.told import told_actor_weights
@@ -122,6 +122,9 @@ class StudentTrainConfig:
     # Labels over the stairs tiles from this teacher (policies/llc/two_teachers.py), also
     # where the flat-ground teacher would label their treads
     stairs_teacher_checkpoint: str | None = None
+    # Labels over the step tiles from this teacher where the wheel rings read an edge; the
+    # tiles' flat ground stays with the teachers above
+    steps_teacher_checkpoint: str | None = None
     stagger_episode_starts: bool = True  # as in TeacherTrainConfig
     env: LLCEnvConfig = field(default_factory=LLCEnvConfig)
 
@@ -619,9 +622,10 @@ def train_student(cfg: StudentTrainConfig, run_dir: Path, out: Path | None = Non
 
 
 def _second_teacher_paths(cfg: StudentTrainConfig) -> dict[str, str]:
-    """The teachers besides --teacher that cfg names, by role ("flat", "stairs")."""
+    """The teachers besides --teacher that cfg names, by role ("flat", "stairs", "steps")."""
     return {role: path for role, path in (("flat", cfg.flat_teacher_checkpoint),
-                                          ("stairs", cfg.stairs_teacher_checkpoint))
+                                          ("stairs", cfg.stairs_teacher_checkpoint),
+                                          ("steps", cfg.steps_teacher_checkpoint))
             if path is not None}
 
 
@@ -640,11 +644,12 @@ def _load_second_teachers(cfg: StudentTrainConfig, teacher: dict) -> dict[str, t
 def _install_second_teachers(runner, env: LLCEnv, cfg: StudentTrainConfig,
                              loaded: dict[str, tuple]) -> dict:
     """The SplitTeachers put into the runner for the loaded second teachers, by role; the
-    stairs one is put in last, so it labels the stairs tiles' flat treads too."""
+    stairs one after the flat one, so it labels the stairs tiles' flat treads too."""
     from policies.llc import two_teachers
 
     picks = {"flat": two_teachers.on_flat_ground(cfg.env.far_scan),
-             "stairs": two_teachers.over_tiles(env, STAIRS_COLUMNS)}
+             "stairs": two_teachers.over_tiles(env, STAIRS_COLUMNS),
+             "steps": two_teachers.over_edges_of_tiles(env, STEP_COLUMNS, cfg.env.far_scan)}
     splits = {}
     for role, (path, checkpoint) in loaded.items():
         log.info("%s labels from %s (%s iterations)", role, path,

@@ -16,6 +16,8 @@ Where are the stairs: the tile under each robot's base, from the environment's s
 forty-fifth sitting's teacher climbs stairs at speed without the held-back falls, but falls
 more on steps and slopes than the told teacher: the forty-sixth sitting's student, labelled
 by it on all rough ground, took both). Stairs and steps read alike in the wheel rings.
+
+Where are the step edges: over the step tiles, where the wheel rings do not read flat.
 """
 
 import copy
@@ -80,6 +82,15 @@ def over_tiles(env, columns: tuple[int, ...]) -> Callable[[object], torch.Tensor
     base is over a tile of those columns now (the labels are taken on the state that the
     observation was made of)."""
     return lambda obs: torch.from_numpy(env.over_tile_types(columns))
+
+
+def over_edges_of_tiles(env, columns: tuple[int, ...],
+                        far_scan: bool) -> Callable[[object], torch.Tensor]:
+    """`picks` of a teacher for the edges of some terrain types: the robots over a tile of
+    those columns whose wheel rings do not read flat ground (the step tiles are flat but for
+    their edges, and a teacher trained there need not cruise as well as the others)."""
+    on_tiles = over_tiles(env, columns)
+    return lambda obs: on_tiles(obs) & ~flat_ground(obs["teacher"], far_scan)
 
 
 def check_fits_teacher(checkpoint: dict, teacher_checkpoint: dict, path) -> None:

@@ -28,6 +28,9 @@ def test_reward_scales_and_widths_parse():
     (["--flat-share", "-0.2"], "--flat-share -0.2: expected a share from 0 to 1"),
     (["--stairs-share", "1.2"], "--stairs-share 1.2: expected a share from 0 to 1"),
     (["--flat-share", "0.7", "--stairs-share", "0.4"], "expected at most 1 together"),
+    (["--steps-share", "-0.1"], "--steps-share -0.1: expected a share from 0 to 1"),
+    (["--flat-share", "0.25", "--stairs-share", "0.15", "--steps-share", "0.7"],
+     "--flat-share 0.25, --stairs-share 0.15 and --steps-share 0.7: expected at most 1"),
     (["--desired-kl", "0"], "--desired-kl 0.0: expected a positive KL target"),
     (["--std-scale", "0.5"], "--std-scale: only a new stage (--new-stage-from)"),
     (["--new-stage-from", "t0.pt", "--std-scale", "0"], "--std-scale 0.0: expected a factor"),
@@ -54,6 +57,8 @@ def test_bad_training_options_fail_with_one_line_reason(tmp_path, args, reason):
     (["--posture-anchor", "1.5"], "--posture-anchor 1.5: expected 0 to 1"),
     (["--posture-anchor", "0.5"], "--posture-anchor needs --teacher-driven-share above 0"),
     (["--stairs-teacher", "missing.pt"], "missing.pt: checkpoint not found"),
+    (["--steps-teacher", "missing.pt"], "missing.pt: checkpoint not found"),
+    (["--steps-share", "1.5"], "--steps-share 1.5: expected a share from 0 to 1"),
     (["--flat-teacher", "missing.pt"], "missing.pt: checkpoint not found"),
 ])
 def test_bad_student_options_are_refused(tmp_path, args, reason):
@@ -113,8 +118,10 @@ def test_terrain_shares_reach_the_curriculum_of_teacher_and_student():
         assert shared.env.curriculum.stairs_share == 0.0
         assert shared.env.curriculum.too_hard_weight == cfg.env.curriculum.too_hard_weight
         both = with_terrain_shares(cfg, 0.25, 0.15).env.curriculum
-        assert (both.flat_share, both.stairs_share) == (0.25, 0.15)
-        assert with_terrain_shares(cfg, None, None) is cfg
+        assert (both.flat_share, both.stairs_share, both.steps_share) == (0.25, 0.15, 0.0)
+        three = with_terrain_shares(cfg, None, 0.1, 0.6).env.curriculum
+        assert (three.flat_share, three.stairs_share, three.steps_share) == (0.0, 0.1, 0.6)
+        assert with_terrain_shares(cfg, None, None, None) is cfg
 
 
 def test_the_settings_a_command_line_gives_are_the_ones_a_resumed_run_does_not_keep():

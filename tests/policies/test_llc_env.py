@@ -418,11 +418,28 @@ def test_the_stairs_share_is_spread_over_the_stairs_by_the_filter_weights():
         TerrainCurriculum(3, 3, replace(cfg, flat_share=0.9), stairs_columns=(2,))
 
 
-def test_the_env_names_the_stairs_columns_of_its_terrain():
-    from policies.llc.env import STAIRS_COLUMNS
+def test_the_steps_share_is_spread_over_the_step_columns_beside_the_stairs_share():
+    """The tiles of the stairs-share test, column 1 the steps: with shares 0.2 (stairs) and
+    0.3 (steps) each tile keeps 0.5 x its filter share; steps add 0.3 x w / 0.6 (0.5 + 0.1)."""
+    cfg = CurriculumConfig(t_low=0.25, t_high=0.8, exploration=0.0, flat_warmup_episodes=0,
+                           stairs_share=0.2, steps_share=0.3)
+    cur = TerrainCurriculum(3, 3, cfg, seed=4, stairs_columns=(2,), steps_columns=(1,))
+    cur.load_state({"success": [[0.9, 0.5, -1], [0.5, 0.2, -1], [0.4, 0.3, -1]], "episodes": 0})
+    p = cur.probabilities()
+    assert p[1] == pytest.approx([0.5 * 0.5 / 3.9 + 0.3 * 0.5 / 0.6,
+                                  0.5 * 0.1 / 3.9 + 0.3 * 0.1 / 0.6, 0.0])
+    assert p.sum(1) == pytest.approx([0.5 * 1.6 / 3.9, 0.5 * 0.6 / 3.9 + 0.3,
+                                      0.5 * 1.7 / 3.9 + 0.2])
+    with pytest.raises(ValueError, match="steps share 0.6: together at most 1"):
+        TerrainCurriculum(3, 3, replace(cfg, steps_share=0.6, flat_share=0.25))
+
+
+def test_the_env_names_the_stairs_and_step_columns_of_its_terrain():
+    from policies.llc.env import STAIRS_COLUMNS, STEP_COLUMNS
     from policies.llc.terrain import TYPES
 
     assert [TYPES[i] for i in STAIRS_COLUMNS] == ["stairs_up", "stairs_down"]
+    assert [TYPES[i] for i in STEP_COLUMNS] == ["step_up", "step_down"]
 
 
 def test_curriculum_state_round_trip_keeps_unseen_tiles_unseen():

@@ -1,5 +1,5 @@
 """Distillation labels from two teachers: the flat-ground one where the wheel rings read flat,
-the stairs one over the stairs tiles."""
+the stairs one over the stairs tiles, the steps one at the step tiles' edges."""
 
 import json
 from dataclasses import replace
@@ -27,6 +27,7 @@ from policies.llc.two_teachers import (
     flat_ground,
     install_second_teacher,
     on_flat_ground,
+    over_edges_of_tiles,
     over_tiles,
 )
 from policies.llc.widen import term_slices
@@ -34,6 +35,7 @@ from policies.llc.widen import term_slices
 TEACHER = CHECKPOINT_DIR / "llc_teacher.pt"
 FLAT_TEACHER = CHECKPOINT_DIR / "candidates" / "thirtieth" / "llc_teacher.pt"
 STAIRS_TEACHER = CHECKPOINT_DIR / "candidates" / "forty-fifth" / "llc_teacher.pt"
+STEPS_TEACHER = CHECKPOINT_DIR / "candidates" / "forty-eighth" / "llc_teacher.pt"  # any fits
 HEIGHTS = term_slices(layout.group_terms("teacher"))["heights"]
 
 
@@ -49,6 +51,16 @@ def test_flat_ground_by_hand():
     far = torch.cat([obs, torch.full((4, 72), -0.5)], dim=1)
     far[0, -1] = 0.4
     assert flat_ground(far, far_scan=True).tolist() == [True, False, True, False]
+
+
+def test_step_edges_by_hand():
+    """Four robots, the first two over step tiles: the second of those reads a 5 cm edge."""
+    obs = torch.zeros(4, layout.TEACHER_OBS_DIM)
+    obs[[1, 3], HEIGHTS.start + 9] = 0.05
+    env = SimpleNamespace(over_tile_types=lambda columns: np.array([True, True, False, False]))
+    picks = over_edges_of_tiles(env, (4, 5), far_scan=False)
+    assert picks(TensorDict({"teacher": obs}, batch_size=[4])).tolist() == [False, True,
+                                                                            False, False]
 
 
 def _standing_robots(types: list[str], levels: list[int]) -> tuple[LLCEnv, TensorDict]:
@@ -128,13 +140,15 @@ def test_a_student_stage_with_second_teachers_saves_the_teacher_and_names_the_ot
                                  num_steps_per_env=4, gradient_length=4,
                                  teacher_checkpoint=str(TEACHER),
                                  flat_teacher_checkpoint=str(FLAT_TEACHER),
-                                 stairs_teacher_checkpoint=str(STAIRS_TEACHER)),
+                                 stairs_teacher_checkpoint=str(STAIRS_TEACHER),
+                                 steps_teacher_checkpoint=str(STEPS_TEACHER)),
                          num_envs=8, num_threads=1)
     out = tmp_path / "llc_student.pt"
     train_student(cfg, tmp_path / "run", out)
     meta = json.loads(out.with_suffix(".json").read_text())
     assert meta["flat_teacher"] == str(FLAT_TEACHER) and meta["teacher"] == str(TEACHER)
     assert meta["stairs_teacher"] == str(STAIRS_TEACHER)
+    assert meta["steps_teacher"] == str(STEPS_TEACHER)
     # the training state holds --teacher, which a resumed run distils from on rough ground
     saved = torch.load(training_state_path(out), weights_only=False)["teacher_state_dict"]
     for name, value in load_checkpoint(TEACHER, layout.expected_signature)["state_dict"].items():
