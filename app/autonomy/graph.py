@@ -10,14 +10,20 @@ and `crs` and the feature order all survive a load-save round trip; edits change
 they are about.
 
 Validation reports every problem with the feature's id, in two grades: errors refuse the graph,
-warnings load it (Nav2 loads such graphs too).
+warnings load it. A file that Nav2's own loader accepts loads here: Nav2 reads an edge from its
+`startid` and `endid` and never reads its coordinates, so a malformed edge geometry is a warning
+(the edge runs between its nodes; the geometry is kept as it was, for the round trip), and so
+are features that are neither nodes nor edges (Nav2 skips them) and a `metadata` that is not an
+object (Nav2 reads any JSON value there; citynav then reads no name, speed limit or penalty).
+Nav2 refuses a graph without nodes or edges; `completeness_problems` says so for a whole graph.
 """
 
 import copy
 import json
 import math
 import os
-import tempfile
+import secrets
+import stat
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,6 +35,7 @@ MAX_ID = 2**53 - 1  # ids are non-negative (Nav2 reads them as unsigned) and JSO
 MAX_COORDINATE = 1e7  # m: anything farther from the map origin is a mistake
 MAX_COST = 1e12  # fixed costs and penalties; keeps route sums finite
 SPEED_LIMITS = (1e-3, 1e3)  # metadata.speed_limit, a fraction of full speed
+MAX_NAME = 200  # characters in a goal name (metadata.name): labels must stay labels
 NODE_GEOMETRIES = ("Point",)
 EDGE_GEOMETRIES = ("LineString", "MultiLineString")
 Severity = Literal["error", "warning"]
@@ -76,18 +83,29 @@ class Node:
 
     @property
     def metadata(self) -> dict:
-        return self.feature["properties"].get("metadata") or {}
+        return _object_or_empty(self.feature["properties"].get("metadata"))
+
+    @property
+    def name(self) -> str | None:
+        """The name its metadata gives it (None when unnamed)."""
+        name = self.metadata.get("name")
+        return None if name is None else str(name)
 
     @property
     def goal_name(self) -> str | None:
-        """The goal's name: a node whose metadata names it is a goal unless `goal` is false."""
+        """The goal's label: its name, or "node <id>" for an unnamed goal (`goal: true`); None
+        for a node that is not a goal. A named node is a goal unless `goal` is false."""
         meta = self.metadata
         if meta.get("goal") is False:
             return None
-        name = meta.get("name")
-        if name is not None:
-            return str(name)
+        if self.name is not None:
+            return self.name
         return f"node {self.id}" if meta.get("goal") else None
+
+    @property
+    def label(self) -> str:
+        """How the node reads in lists and views: "Bakery (node 65)", or "node 65"."""
+        return f"{self.name} (node {self.id})" if self.name else f"node {self.id}"
 
 
 @dataclass
@@ -105,7 +123,12 @@ class Edge:
 
     @property
     def metadata(self) -> dict:
-        return self.properties.get("metadata") or {}
+        return _object_or_empty(self.properties.get("metadata"))
+
+    @property
+    def geometry_ok(self) -> bool:
+        """Whether its own coordinates are a usable line (else it runs between its nodes)."""
+        return _edge_lines(self.feature) is not None
 
 
 def edge_cost(edge: Edge, start: Node, end: Node) -> float:
@@ -154,6 +177,15 @@ class NavGraph:
 
     def cost(self, edge: Edge) -> float:
         return edge_cost(edge, self.nodes[edge.start], self.nodes[edge.end])
+
+    def polyline(self, edge: Edge) -> list[tuple[float, float]]:
+        """The edge's path in map metres: its own line, or its nodes' positions where its
+        geometry is malformed (as Nav2, which reads only startid and endid)."""
+        lines = _edge_lines(edge.feature)
+        if lines is None:
+            a, b = self.nodes[edge.start], self.nodes[edge.end]
+            return [(a.x, a.y), (b.x, b.y)]
+        return [(float(p[0]), float(p[1])) for line in lines for p in line]
 
     def goals(self) -> dict[int, str]:
         """Goal node ids and their names."""
@@ -297,18 +329,32 @@ def parse_graph(doc: object) -> tuple[NavGraph | None, list[GraphProblem]]:
 
 
 def validate_text(text: str | bytes) -> list[GraphProblem]:
-    """Every problem in a graph file's text; never raises."""
+    """Every problem in a graph file's text, as a whole graph (see `completeness_problems`);
+    never raises."""
     try:
-        doc = json.loads(text)
+        doc = json.loads(text, parse_constant=_no_constant)
     except (json.JSONDecodeError, UnicodeDecodeError) as err:
         return [_error("invalid-json", f"not valid JSON: {err}")]
-    return parse_graph(doc)[1]
+    graph, problems = parse_graph(doc)
+    return problems if graph is None else completeness_problems(graph) + problems
+
+
+def completeness_problems(graph: NavGraph) -> list[GraphProblem]:
+    """Errors for a graph that cannot be a site's whole graph: Nav2 refuses a graph without
+    nodes or without edges."""
+    problems = []
+    if not graph.nodes:
+        problems.append(_error("no-nodes", "the graph has no nodes (Point features)"))
+    if not graph.edges:
+        problems.append(_error("no-edges", "the graph has no edges (LineString or "
+                               "MultiLineString features with startid and endid)"))
+    return problems
 
 
 def read_graph(text: str | bytes) -> tuple[NavGraph, list[GraphProblem]]:
     """Parse a graph file's text; raises GraphError when it has errors, returns warnings."""
     try:
-        doc = json.loads(text)
+        doc = json.loads(text, parse_constant=_no_constant)
     except (json.JSONDecodeError, UnicodeDecodeError) as err:
         raise GraphError([_error("invalid-json", f"not valid JSON: {err}")]) from err
     graph, problems = parse_graph(doc)
@@ -342,11 +388,22 @@ def dumps_graph(graph: NavGraph) -> str:
 
 
 def write_atomic(path: Path, text: str) -> None:
-    """Write through a temporary file in the same folder and `os.replace`: all or nothing."""
+    """Write through a temporary file in the same folder and `os.replace`: all or nothing.
+
+    The file keeps its permission bits; a new file gets those of any new file (0666 less the
+    umask), not the 0600 of a private temporary file.
+    """
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        mode: int | None = stat.S_IMODE(path.stat().st_mode)
+    except FileNotFoundError:
+        mode = None
+    tmp = path.parent / f".{path.name}.{secrets.token_hex(6)}.tmp"
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)  # the umask applies
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            if mode is not None:
+                os.fchmod(fh.fileno(), mode)
             fh.write(text)
             fh.flush()
             os.fsync(fh.fileno())
@@ -382,6 +439,11 @@ def _geometry_type(feature: object) -> str | None:
     return geometry.get("type") if isinstance(geometry, dict) else None
 
 
+def _no_constant(name: str) -> float:
+    """json.loads hook: NaN and Infinity are not JSON (Python's reader takes them)."""
+    raise json.JSONDecodeError(f"{name} is not a JSON number", name, 0)
+
+
 def _is_int(value: object) -> bool:
     """A usable id: a JSON integer (not bool, which is an int too) in [0, MAX_ID]."""
     return type(value) is int and 0 <= value <= MAX_ID
@@ -403,6 +465,12 @@ def _read_feature(feature: object, index: int, problems: list) -> Node | Edge | 
         return None
     props = feature.get("properties")
     fid = props.get("id") if isinstance(props, dict) else None
+    kind = _geometry_type(feature)
+    if kind is not None and kind not in NODE_GEOMETRIES + EDGE_GEOMETRIES:
+        problems.append(_warning("ignored-geometry",  # Nav2 skips these: no id needed
+                                 f"geometry {kind!r} is neither a node nor an edge; kept as is",
+                                 fid if _is_int(fid) else None, index))
+        return None
     if fid is None:
         problems.append(_error("missing-id", 'feature has no "properties.id"', None, index))
         return None
@@ -410,10 +478,14 @@ def _read_feature(feature: object, index: int, problems: list) -> Node | Edge | 
         problems.append(_error("invalid-id", f"id must be an integer in [0, {MAX_ID}], got "
                                f"{fid!r}", None, index))
         return None
-    for key in ("metadata", "operations"):
-        if key in props and not isinstance(props[key], dict):
-            problems.append(_error(f"invalid-{key}", f"{key} must be an object", fid, index))
-    kind = _geometry_type(feature)
+    if "metadata" in props and not isinstance(props["metadata"], dict):
+        problems.append(_warning("metadata-not-object", "metadata is not an object: no name, "
+                                 "speed limit or penalty is read from it (kept as is)",
+                                 fid, index))
+    if "operations" in props and not isinstance(props["operations"], dict | list):
+        problems.append(_error("invalid-operations", "operations must be an object or a list",
+                               fid, index))
+    _check_name(props, fid, index, problems)
     coords = feature["geometry"].get("coordinates") if kind else None
     if kind in NODE_GEOMETRIES:
         if not _is_position(coords):
@@ -426,21 +498,41 @@ def _read_feature(feature: object, index: int, problems: list) -> Node | Edge | 
                                      fid, index))
         return Node(fid, float(coords[0]), float(coords[1]), feature)
     if kind in EDGE_GEOMETRIES:
-        lines = coords if kind == "MultiLineString" else [coords]
-        ok = isinstance(lines, list) and lines and all(
-            isinstance(line, list) and len(line) >= 2 and all(_is_position(p) for p in line)
-            for line in lines)
-        if not ok:
-            problems.append(_error("invalid-coordinates",
-                                   f"{kind} edge needs numeric coordinates", fid, index))
+        if _edge_lines(feature) is None:
+            problems.append(_warning("edge-geometry", f"{kind} coordinates are not a line of "
+                                     "numeric [x, y] points: the edge runs straight between "
+                                     "its nodes (the geometry is kept as it is)", fid, index))
         return _read_edge(props, fid, index, feature, problems)
-    if kind is None:
-        problems.append(_error("invalid-coordinates", "feature has no geometry", fid, index))
-    else:
-        problems.append(_warning("ignored-geometry",
-                                 f"geometry {kind!r} is neither a node nor an edge; kept as is",
-                                 fid, index))
+    problems.append(_error("invalid-coordinates", "feature has no geometry", fid, index))
     return None
+
+
+def _check_name(props: dict, fid: int, index: int, problems: list) -> None:
+    meta = props.get("metadata")
+    name = meta.get("name") if isinstance(meta, dict) else None
+    if name is not None and (isinstance(name, dict | list) or len(str(name)) > MAX_NAME):
+        problems.append(_error("invalid-name", f"metadata.name must be a text of at most "
+                               f"{MAX_NAME} characters, got {_short(name)}", fid, index))
+
+
+def _short(value: object) -> str:
+    text = repr(value)
+    return text if len(text) <= 40 else f"{text[:30]}... ({len(text)} characters)"
+
+
+def _edge_lines(feature: dict) -> list | None:
+    """An edge feature's lines of positions, or None where its geometry is malformed."""
+    geometry = feature.get("geometry")
+    coords = geometry.get("coordinates") if isinstance(geometry, dict) else None
+    lines = coords if _geometry_type(feature) == "MultiLineString" else [coords]
+    ok = isinstance(lines, list) and lines and all(
+        isinstance(line, list) and len(line) >= 2 and all(_is_position(p) for p in line)
+        for line in lines)
+    return lines if ok else None
+
+
+def _object_or_empty(value: object) -> dict:
+    return value if isinstance(value, dict) else {}
 
 
 def _read_edge(props: dict, fid: int, index: int, feature: dict,
@@ -453,9 +545,16 @@ def _read_edge(props: dict, fid: int, index: int, feature: dict,
                                    f"[0, {MAX_ID}], got {value!r}", fid, index))
         ends.append(value)
     cost = props.get("cost")
-    if cost is not None and not (_is_number(cost) and 0 <= cost <= MAX_COST):
-        problems.append(_error("invalid-cost", f"cost must be a number in [0, {MAX_COST:g}], "
-                               f"got {cost!r}", fid, index))
+    if cost is not None and not _is_number(cost):
+        problems.append(_error("invalid-cost", f"cost must be a number, got {cost!r}",
+                               fid, index))
+    elif cost is not None and not 0 <= cost <= MAX_COST:
+        message = f"cost must be in [0, {MAX_COST:g}], got {cost!r}"
+        if props.get("overridable", True) is False:
+            problems.append(_error("invalid-cost", message, fid, index))
+        else:  # an overridable cost is not used (Nav2's scorers do the same)
+            problems.append(_warning("ignored-cost", f"{message}; not used, as the edge is "
+                                     "overridable", fid, index))
     if "overridable" in props and not isinstance(props["overridable"], bool):
         problems.append(_error("invalid-overridable", "overridable must be true or false",
                                fid, index))
@@ -528,6 +627,10 @@ def _connectivity_warnings(graph: NavGraph) -> list[GraphProblem]:
 
 
 def _set_edge_end_points(edge: Edge, start: Node, end: Node) -> None:
+    """Move the end points of the edge's line; a malformed geometry is left as it was."""
+    lines = _edge_lines(edge.feature)
+    if lines is None:
+        return
     geometry = edge.feature["geometry"]
     lines = geometry["coordinates"]
     line_first = lines[0] if geometry["type"] == "MultiLineString" else lines
@@ -537,7 +640,7 @@ def _set_edge_end_points(edge: Edge, start: Node, end: Node) -> None:
 
 
 def _merge_metadata(props: dict, updates: dict) -> None:
-    meta = dict(props.get("metadata") or {})
+    meta = dict(_object_or_empty(props.get("metadata")))
     for key, value in updates.items():
         if value is None:
             meta.pop(key, None)

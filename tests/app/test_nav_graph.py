@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 from app.autonomy.graph import (
+    MAX_NAME,
     GraphError,
     dumps_graph,
     edge_cost,
@@ -18,6 +19,7 @@ from app.autonomy.graph import (
     validate_text,
     write_atomic,
 )
+from app.autonomy.routing import Router
 from tests.navsite import SQUARE_NODES, edge_feature, node_feature, square_graph_doc
 
 DEFAULT_GRAPH = Path(__file__).resolve().parents[2] / "maps" / "default" / "graph.geojson"
@@ -76,19 +78,18 @@ def test_each_error_is_named_with_its_feature_id():
                 {"type": "Feature", "properties": {"id": 8}, "geometry": None},  # no geometry
                 edge_feature(300, 1, 99, nodes),                                # dangling endid
                 edge_feature(301, 42, 2, nodes),                                # dangling startid
-                edge_feature(302, 1, 2, nodes, cost=-1),                        # negative cost
+                edge_feature(302, 1, 2, nodes, cost=-1, overridable=False),     # negative cost
                 edge_feature(303, 1, 2, nodes, metadata={"speed_limit": 0}),    # unusable limit
                 {"type": "Feature", "properties": {"id": 304, "startid": 1},    # no endid
                  "geometry": {"type": "LineString", "coordinates": [[0, 0], [1, 0]]}},
-                {"type": "Feature", "properties": {"id": 305, "startid": 1, "endid": 2},
-                 "geometry": {"type": "LineString", "coordinates": [[0, 0], [None, 0]]}}]
+                node_feature(306, 1.0, 2.0, name="x" * (MAX_NAME + 1))]         # name too long
     doc = {"type": "FeatureCollection", "features": features}
     problems = validate_text(json.dumps(doc))
     assert {("error", "duplicate-node-id", 2), ("error", "invalid-coordinates", 7),
             ("error", "invalid-coordinates", 8), ("error", "dangling-edge", 300),
             ("error", "dangling-edge", 301), ("error", "invalid-cost", 302),
             ("error", "invalid-speed-limit", 303), ("error", "missing-endid", 304),
-            ("error", "invalid-coordinates", 305)} <= codes(problems)
+            ("error", "invalid-name", 306)} <= codes(problems)
     missing_id = [p for p in problems if p.code == "missing-id"]
     assert [p.feature_index for p in missing_id] == [3]
     with pytest.raises(GraphError) as err:
@@ -197,3 +198,110 @@ def test_copy_is_independent():
     other.move_node(1, 50.0, 50.0)
     other.delete_edge(100)
     assert graph.doc == before
+
+
+def nav2_accepted_doc() -> dict:
+    """A graph Nav2's GeoJSON loader accepts (it reads edges from startid/endid only) with the
+    edge geometries and shapes it never looks at broken in every way."""
+    doc = square_graph_doc()
+    by_id = {f["properties"]["id"]: f for f in doc["features"]}
+    by_id[100]["geometry"] = {"type": "LineString"}                              # none at all
+    by_id[101]["geometry"]["coordinates"] = [[[10.0, 0.0]]]                      # one point
+    by_id[102]["geometry"] = {"type": "LineString", "coordinates": "10,0 10,10"}  # a text
+    by_id[103]["geometry"]["coordinates"] = [[10.0, 10.0], [10.0, None]]         # flat + null
+    by_id[104]["properties"]["operations"] = [{"type": "open_door", "trigger": "ON_ENTER"}]
+    by_id[105]["properties"]["metadata"] = "cobbles"                             # not an object
+    by_id[106]["properties"].update(cost=-3.0)                                   # unused cost
+    doc["features"].append({"type": "Feature", "properties": {"kind": "zone"},   # no id
+                            "geometry": {"type": "Polygon",
+                                         "coordinates": [[[0, 0], [1, 0], [1, 1], [0, 0]]]}})
+    return doc
+
+
+def test_a_graph_nav2_accepts_loads_with_warnings():
+    doc = nav2_accepted_doc()
+    graph, problems = read_graph(json.dumps(doc))
+    assert not [p for p in problems if p.severity == "error"]
+    assert {("warning", "edge-geometry", i) for i in (100, 101, 102, 103)} <= codes(problems)
+    assert ("warning", "metadata-not-object", 105) in codes(problems)
+    assert ("warning", "ignored-cost", 106) in codes(problems)
+    assert [p.feature_index for p in problems if p.code == "ignored-geometry"] == [15]
+    assert len(graph.edges) == 10
+    # Geometry taken from the nodes where it is malformed, the edge's own line elsewhere.
+    broken = graph.edges_with_id(100)[0]
+    assert not broken.geometry_ok and graph.polyline(broken) == [(0.0, 0.0), (10.0, 0.0)]
+    good = graph.edges_with_id(200)[0]
+    assert good.geometry_ok and graph.polyline(good) == [(0.0, 0.0), (10.0, 10.0)]
+    assert graph.cost(broken) == pytest.approx(10.0)
+    assert graph.cost(graph.edges_with_id(106)[0]) == pytest.approx(11.0)  # 4 -> 1, cost unused
+    assert graph.edges_with_id(105)[0].metadata == {}
+    # Routing runs over the malformed edges: 1 -> 2 is edge 100, 2 -> 3 edge 102.
+    route = Router(graph).shortest_path(1, 3, "dijkstra")
+    assert list(route.nodes) == [1, 2, 3] and list(route.edges) == [100, 102]
+    assert route.length_m == pytest.approx(20.0)
+
+
+def test_malformed_edge_geometry_is_kept_for_the_round_trip(tmp_path):
+    doc = nav2_accepted_doc()
+    graph, _ = read_graph(json.dumps(doc))
+    graph.move_node(2, 11.0, 1.0)  # the well-formed lines follow, the malformed stay as given
+    by_id = {f["properties"].get("id"): f for f in graph.features}
+    assert by_id[100]["geometry"] == {"type": "LineString"}
+    assert by_id[102]["geometry"]["coordinates"] == "10,0 10,10"
+    assert by_id[201]["geometry"]["coordinates"] == [[[11.0, 1.0], [20.0, 0.0]]]
+    graph.move_node(2, 10.0, 0.0)
+    save_graph(graph, tmp_path / "graph.geojson")
+    assert json.loads((tmp_path / "graph.geojson").read_text()) == doc
+
+
+def test_operations_must_be_an_object_or_a_list():
+    doc = square_graph_doc()
+    doc["features"][0]["properties"]["operations"] = "open the door"  # Nav2 refuses it too
+    assert ("error", "invalid-operations", 1) in codes(validate_text(json.dumps(doc)))
+
+
+def test_a_whole_graph_needs_nodes_and_edges():
+    empty = {"type": "FeatureCollection", "features": []}
+    assert codes(validate_text(json.dumps(empty))) == {("error", "no-nodes", None),
+                                                       ("error", "no-edges", None)}
+    one_node = {"type": "FeatureCollection", "features": [node_feature(1, 0.0, 0.0)]}
+    assert codes(validate_text(json.dumps(one_node))) == {("error", "no-edges", None)}
+    graph, problems = read_graph(json.dumps(empty))  # a site being built up still loads
+    assert graph.nodes == {} and problems == []
+    assert not [p for p in validate_text(json.dumps(square_graph_doc()))
+                if p.severity == "error"]
+
+
+@pytest.mark.parametrize("number", ["NaN", "Infinity", "-Infinity"])
+def test_nan_and_infinity_are_not_json(number):
+    text = json.dumps(square_graph_doc()).replace('"cost": ', "").replace(
+        "[10.0, 0.0]]", f"[10.0, {number}]]", 1)
+    assert number in text
+    with pytest.raises(GraphError) as err:
+        read_graph(text)
+    assert [p.code for p in err.value.problems] == ["invalid-json"]
+    assert f"{number} is not a JSON number" in str(err.value)
+
+
+def test_atomic_write_keeps_the_file_mode(tmp_path):
+    path = tmp_path / "graph.geojson"
+    path.write_text("old")
+    for mode in (0o644, 0o640, 0o664):
+        path.chmod(mode)
+        write_atomic(path, "new")
+        assert path.stat().st_mode & 0o777 == mode and path.read_text() == "new"
+    previous = os.umask(0o027)
+    try:
+        write_atomic(tmp_path / "fresh.geojson", "made")  # a new file: 0666 less the umask
+    finally:
+        os.umask(previous)
+    assert (tmp_path / "fresh.geojson").stat().st_mode & 0o777 == 0o640
+
+
+def test_node_labels_read_well():
+    graph, _ = read_graph(json.dumps(square_graph_doc()))
+    graph.update_node_metadata(4, {"goal": True})
+    assert graph.nodes[3].label == "Cafe Corner (node 3)"
+    assert graph.nodes[4].label == "node 4" and graph.nodes[4].goal_name == "node 4"
+    assert graph.nodes[4].name is None
+    assert graph.nodes[1].label == "node 1" and graph.nodes[1].goal_name is None
