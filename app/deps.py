@@ -4,7 +4,6 @@ import secrets
 from typing import Annotated
 
 from fastapi import Depends, HTTPException, Path, Request
-from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
 from app.missions import MissionService
 from app.schemas import SITE_NAME
@@ -66,18 +65,22 @@ def get_site_graph(site: SiteDep, graphs: GraphsDep) -> SiteGraph:
 
 SiteGraphDep = Annotated[SiteGraph, Depends(get_site_graph)]
 
-_bearer = HTTPBearer(auto_error=False, description="Needed for changes when the service is "
-                     "bound to a non-loopback address (CITYNAV_TOKEN).")
+SAFE_METHODS = ("GET", "HEAD", "OPTIONS")
 
 
-def require_token(request: Request, settings: SettingsDep,
-                  credentials: Annotated[HTTPAuthorizationCredentials | None,
-                                         Depends(_bearer)]) -> None:
-    """Mutating requests need the bearer token when the service is exposed."""
-    if request.method in ("GET", "HEAD", "OPTIONS") or not settings.requires_token:
+def require_token(request: Request, settings: SettingsDep) -> None:
+    """Mutating requests need the bearer token when the service is exposed.
+
+    The header is read here rather than through a security dependency, so that the OpenAPI
+    spec declares the scheme only where it applies (see app.api.openapi).
+    """
+    if request.method in SAFE_METHODS or not settings.requires_token:
         return
     expected = settings.token.get_secret_value() if settings.token else ""
-    given = credentials.credentials if credentials else ""
+    scheme, _, given = request.headers.get("authorization", "").partition(" ")
+    if scheme.lower() != "bearer":
+        given = ""
+    given = given.strip()
     if not given or not secrets.compare_digest(given.encode(), expected.encode()):
         raise HTTPException(401, "this change needs the service token (Authorization: Bearer)",
                             headers={"WWW-Authenticate": "Bearer"})

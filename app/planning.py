@@ -1,6 +1,8 @@
-"""Goals to routes: a goal given as a node id, a map point or a lat/lon becomes a graph node
-(points snap to the nearest node), and a list of goals becomes one route through them."""
+"""Goals to routes: a goal given as a node id, a goal name, a map point or a lat/lon becomes a
+graph node (points snap to the nearest node), and a list of goals becomes one route through
+them."""
 
+import difflib
 from dataclasses import asdict, dataclass
 
 from app.autonomy.routing import NoRoute, Route
@@ -11,6 +13,10 @@ class GoalError(ValueError):
     """A goal that cannot be used: unknown node, too far from the graph, unreachable."""
 
 
+class GoalNotFound(GoalError):
+    """A goal naming a node id or a goal name that the site's graph does not have."""
+
+
 @dataclass(frozen=True)
 class ResolvedGoal:
     node: int
@@ -19,8 +25,10 @@ class ResolvedGoal:
     snap_m: float
     """Distance from the requested point to the node it snapped to (0 for node goals)."""
     name: str | None
+    """The goal node's name (None for an unnamed node)."""
     requested: dict
-    """The goal as given: {"node": id}, {"x": m, "y": m} or {"lat": deg, "lon": deg}."""
+    """The goal as given: {"node": id}, {"name": text}, {"x": m, "y": m} or
+    {"lat": deg, "lon": deg}."""
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -32,8 +40,10 @@ def resolve_goal(sg: SiteGraph, goal: dict, max_snap_m: float) -> ResolvedGoal:
     if "node" in goal:
         node_id = goal["node"]
         if node_id not in graph.nodes:
-            raise GoalError(f"site {sg.site.name!r} has no node {node_id}")
+            raise GoalNotFound(f"site {sg.site.name!r} has no node {node_id}")
         snap = 0.0
+    elif "name" in goal:
+        node_id, snap = goal_by_name(sg, goal["name"]), 0.0
     else:
         if "lat" in goal:
             x, y = sg.site.origin.to_map(goal["lat"], goal["lon"])
@@ -46,7 +56,39 @@ def resolve_goal(sg: SiteGraph, goal: dict, max_snap_m: float) -> ResolvedGoal:
             raise GoalError(f"goal ({x:.1f}, {y:.1f}) is {snap:.1f} m from the nearest node "
                             f"{node_id} (limit {max_snap_m:g} m)")
     node = graph.nodes[node_id]
-    return ResolvedGoal(node_id, node.x, node.y, round(snap, 3), node.goal_name, dict(goal))
+    name = node.name if node.goal_name is not None else None
+    return ResolvedGoal(node_id, node.x, node.y, round(snap, 3), name, dict(goal))
+
+
+def goal_by_name(sg: SiteGraph, name: str) -> int:
+    """The node of the site's goal with this name (exactly, else ignoring case and spacing);
+    an unknown or shared name is a GoalError that lists the names it may have meant."""
+    named = {n.id: n.name for n in sg.graph.nodes.values()
+             if n.goal_name is not None and n.name is not None}
+    for same in (lambda a: a, _folded):
+        found = sorted(i for i, other in named.items() if same(other) == same(name))
+        if len(found) == 1:
+            return found[0]
+        if found:
+            raise GoalError(f"{len(found)} goals of site {sg.site.name!r} are named {name!r} "
+                            f"(nodes {', '.join(map(str, found))}): give the node id")
+    if not named:
+        raise GoalNotFound(f"site {sg.site.name!r} has no named goals; give a node id or a "
+                           "point")
+    by_folded = {_folded(other): other for other in named.values()}
+    close = [by_folded[k] for k in difflib.get_close_matches(_folded(name), by_folded, n=5,
+                                                             cutoff=0.5)]
+    if close:
+        hint = "did you mean " + ", ".join(repr(c) for c in close) + "?"
+    else:
+        shown = sorted(set(named.values()))
+        more = f" (and {len(shown) - 10} more)" if len(shown) > 10 else ""
+        hint = "its goals are " + ", ".join(repr(c) for c in shown[:10]) + more
+    raise GoalNotFound(f"site {sg.site.name!r} has no goal named {name!r}; {hint}")
+
+
+def _folded(name: str) -> str:
+    return " ".join(name.split()).casefold()
 
 
 def plan(sg: SiteGraph, stops: list[ResolvedGoal], method: str = "astar") -> Route:

@@ -1,11 +1,12 @@
 """API input and output schemas (kept apart from the store's rows and the graph's features)."""
 
+import json
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
-from app.autonomy.graph import MAX_COORDINATE, MAX_COST, MAX_ID, SPEED_LIMITS
+from app.autonomy.graph import MAX_COORDINATE, MAX_COST, MAX_ID, MAX_NAME, SPEED_LIMITS
 from app.mission_states import MissionState
 from app.store import Event, GraphVersion, Mission
 
@@ -15,11 +16,67 @@ NodeId = Annotated[int, Field(ge=0, le=MAX_ID)]
 Cost = Annotated[float, Field(ge=0, le=MAX_COST)]
 SpeedLimit = Annotated[float, Field(ge=SPEED_LIMITS[0], le=SPEED_LIMITS[1],
                                     description="Fraction of full speed.")]
-Metadata = Annotated[dict[str, Any], Field(max_length=200)]
+MAX_TEXT = 2000  # characters in any other text of a metadata value (a description, say)
+MAX_METADATA_BYTES = 64 * 1024
+Name = Annotated[str, Field(min_length=1, max_length=MAX_NAME)]
+
+
+def _bounded_metadata(meta: dict[str, Any]) -> dict[str, Any]:
+    """A goal name is a text of 1 to MAX_NAME characters (null drops it), other texts are at
+    most MAX_TEXT characters, nesting at most 8 deep, and all of it at most 64 KiB as JSON."""
+    name = meta.get("name")
+    if name is not None and not (isinstance(name, str) and 1 <= len(name) <= MAX_NAME):
+        raise ValueError(f"metadata.name must be a text of 1 to {MAX_NAME} characters")
+    stack = [(meta, 0)]
+    while stack:
+        value, depth = stack.pop()
+        if depth > 8:
+            raise ValueError("metadata is nested more than 8 deep")
+        if isinstance(value, str) and len(value) > MAX_TEXT:
+            raise ValueError(f"metadata texts are at most {MAX_TEXT} characters")
+        if isinstance(value, dict):
+            stack += [(k, depth) for k in value] + [(v, depth + 1) for v in value.values()]
+        elif isinstance(value, list):
+            stack += [(v, depth + 1) for v in value]
+    if len(json.dumps(meta)) > MAX_METADATA_BYTES:
+        raise ValueError(f"metadata is larger than {MAX_METADATA_BYTES} bytes as JSON")
+    return meta
+
+
+NAME_SCHEMA = {"anyOf": [{"type": "string", "minLength": 1, "maxLength": MAX_NAME},
+                         {"type": "null"}]}
+Metadata = Annotated[
+    dict[Annotated[str, Field(min_length=1, max_length=100)], Any],
+    Field(max_length=200, description=f"Free-form; `name` (1 to {MAX_NAME} characters) makes "
+          f"a node a goal; texts at most {MAX_TEXT} characters, 64 KiB in all.",
+          json_schema_extra={"properties": {"name": NAME_SCHEMA}}),
+    AfterValidator(_bounded_metadata)]
+
+
+def _edge_numbers(meta: dict[str, Any]) -> dict[str, Any]:
+    """`speed_limit` and `penalty` are what routing reads: numbers in range, or null."""
+    for key, (low, high) in (("speed_limit", SPEED_LIMITS), ("penalty", (0, MAX_COST))):
+        value = meta.get(key)
+        if value is not None and not (type(value) in (int, float) and low <= value <= high):
+            raise ValueError(f"metadata.{key} must be a number in [{low:g}, {high:g}]")
+    return meta
+
+
+def _number_or_null(low: float, high: float) -> dict:
+    return {"anyOf": [{"type": "number", "minimum": low, "maximum": high}, {"type": "null"}]}
+
+
+EdgeMetadata = Annotated[
+    Metadata, Field(json_schema_extra={"properties": {
+        "name": NAME_SCHEMA, "speed_limit": _number_or_null(*SPEED_LIMITS),
+        "penalty": _number_or_null(0, MAX_COST)}}),
+    AfterValidator(_edge_numbers)]
 
 
 class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    """Input: unknown fields refused, and no coercion (`false` is not the number 0)."""
+
+    model_config = ConfigDict(extra="forbid", strict=True)
 
 
 # --- goals ----------------------------------------------------------------------------------
@@ -39,8 +96,13 @@ class GeoGoal(Strict):
     lon: Annotated[float, Field(ge=-180, le=180)]
 
 
-Goal = NodeGoal | PointGoal | GeoGoal
-"""A goal: a node id, a map-frame point (m) or a WGS-84 lat/lon (deg); points snap to nodes."""
+class NameGoal(Strict):
+    name: Name = Field(description="A goal node's name (case and spacing aside).")
+
+
+Goal = NodeGoal | NameGoal | PointGoal | GeoGoal
+"""A goal: a node id, a goal name, a map-frame point (m) or a WGS-84 lat/lon (deg); points
+snap to the nearest node."""
 
 
 class ResolvedGoalOut(BaseModel):
@@ -49,7 +111,7 @@ class ResolvedGoalOut(BaseModel):
     y: float
     snap_m: float
     name: str | None
-    requested: dict[str, float | int]
+    requested: dict[str, float | int | str]
 
 
 # --- sites ----------------------------------------------------------------------------------
@@ -130,15 +192,9 @@ class NodeCreate(Strict):
 
 
 class NodeUpdate(Strict):
-    x: Coordinate | None = None
-    y: Coordinate | None = None
+    x: Coordinate | None = Field(None, description="New x (m); the y stays unless given.")
+    y: Coordinate | None = Field(None, description="New y (m); the x stays unless given.")
     metadata: Metadata | None = Field(None, description="Merged in; a null value drops a key.")
-
-    @model_validator(mode="after")
-    def _both_coordinates(self) -> "NodeUpdate":
-        if (self.x is None) != (self.y is None):
-            raise ValueError("give x and y together")
-        return self
 
 
 class NodeOut(BaseModel):
@@ -156,7 +212,7 @@ class EdgeFields(Strict):
     overridable: bool | None = None
     speed_limit: SpeedLimit | None = None
     penalty: Cost | None = None
-    metadata: Metadata | None = None
+    metadata: EdgeMetadata | None = None
 
 
 class EdgeCreate(EdgeFields):
@@ -303,4 +359,21 @@ class TelemetryOut(BaseModel):
 
 class ErrorOut(BaseModel):
     detail: str
+    problems: list[ProblemOut] = []
+
+
+class ValidationErrorOut(BaseModel):
+    loc: list[str | int]
+    msg: str
+    type: str
+    input: Any = None
+    ctx: dict[str, Any] | None = None
+
+
+class UnprocessableOut(BaseModel):
+    """A 422 answer: the request's own errors (a list, as FastAPI gives them) or, for a request
+    that is well-formed but cannot be carried out, what is wrong (a text, with the graph's
+    problems where there are any)."""
+
+    detail: str | list[ValidationErrorOut]
     problems: list[ProblemOut] = []

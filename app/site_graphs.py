@@ -4,7 +4,9 @@ Every change goes the same way: the edit is applied to a copy, the copy is valid
 refuse it and nothing is written), the file is written atomically (temporary file + os.replace),
 and the new content is recorded as a version in the store. The content on disk before the first
 edit (or after a change made outside the service) is recorded too, so each save keeps the
-previous version. Edge closures are run-time state: they survive edits (for edges that still
+previous version. A whole graph (an upload, a restored version) must have nodes and edges, as
+Nav2 asks; an edit may not take them away from a graph that has them (a site without a graph is
+built up node by node). Edge closures are run-time state: they survive edits (for edges that still
 exist) but are never written to the file.
 
 A `SiteGraph` is a snapshot that is never changed once handed out: edits and closures build a
@@ -23,6 +25,7 @@ from app.autonomy.graph import (
     GraphProblem,
     NavGraph,
     check_graph,
+    completeness_problems,
     dumps_graph,
     parse_graph,
     read_graph,
@@ -43,6 +46,10 @@ class GraphRejected(ValueError):
         self.problems = problems
         errors = [str(p) for p in problems if p.severity == "error"]
         super().__init__(f"{message}: " + "; ".join(errors[:5]) if errors else message)
+
+
+class GraphWouldEmpty(GraphRejected):
+    """An edit refused because it would take the last node or edge away from the graph."""
 
 
 @dataclass(frozen=True)
@@ -130,8 +137,10 @@ class SiteGraphs:
         self._notify(name)
         return saved, result
 
-    def replace(self, name: str, content: str | bytes | dict, reason: str) -> SiteGraph:
-        """Replace the whole graph with a new document (validated first)."""
+    def replace(self, name: str, content: str | bytes | dict, reason: str,
+                whole: bool = True) -> SiteGraph:
+        """Replace the whole graph with a new document (validated first); `whole=False` takes
+        it as an edit (see `_save`)."""
         if isinstance(content, dict):
             graph, problems = parse_graph(content)
             if graph is None:
@@ -146,7 +155,8 @@ class SiteGraphs:
                 current = self.get(name)
             except GraphError:  # a broken file on disk may be replaced by a good one
                 current = None
-            saved = self._save(current, graph, reason, site=self.site(name))
+            saved = self._save(current, graph, reason, site=self.site(name),
+                               whole=whole or current is None)
         self._notify(name)
         return saved
 
@@ -154,7 +164,9 @@ class SiteGraphs:
         content = self.store.graph_version_content(name, version)
         if content is None:
             raise KeyError(f"site {name!r} has no graph version {version}")
-        return self.replace(name, content, reason=f"restore version {version}")
+        # An edit to an earlier state: a version saved while the graph was being built up
+        # may be restored only while it still is.
+        return self.replace(name, content, reason=f"restore version {version}", whole=False)
 
     def set_closed(self, name: str, edge_id: int, closed: bool) -> SiteGraph:
         """Close (or reopen) an edge for routing; raises KeyError for unknown edges."""
@@ -173,12 +185,23 @@ class SiteGraphs:
     # --- internals ------------------------------------------------------------------------------
 
     def _save(self, current: SiteGraph | None, graph: NavGraph, reason: str,
-              site: Site | None = None) -> SiteGraph:
-        """Validate, write, record (the caller holds the lock, and notifies after it)."""
+              site: Site | None = None, whole: bool = False) -> SiteGraph:
+        """Validate, write, record (the caller holds the lock, and notifies after it).
+
+        `whole`: the graph replaces the site's graph, so it must have nodes and edges; an edit
+        must keep them if the current graph has them.
+        """
         site = site or current.site
         problems = check_graph(graph)
         if any(p.severity == "error" for p in problems):
             raise GraphRejected(problems)
+        incomplete = completeness_problems(graph)
+        if incomplete and whole:
+            raise GraphRejected(incomplete + problems)
+        if incomplete and not completeness_problems(current.graph):
+            raise GraphWouldEmpty(incomplete, "the change would leave the graph without "
+                                  "nodes or edges (Nav2 refuses such a graph); replace the "
+                                  "whole graph instead")
         if graph.doc.get("name") is None:
             graph.doc["name"] = site.name
         text = dumps_graph(graph)

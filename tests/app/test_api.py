@@ -200,7 +200,7 @@ def test_mission_errors_say_what_is_wrong(client):
     assert client.post("/api/missions", json={"site": "nowhere", "goals": [{"node": 1}]}
                        ).status_code == 404
     unknown_node = client.post("/api/missions", json={"site": "test", "goals": [{"node": 42}]})
-    assert unknown_node.status_code == 422 and "no node 42" in unknown_node.json()["detail"]
+    assert unknown_node.status_code == 404 and "no node 42" in unknown_node.json()["detail"]
     assert client.get("/api/missions/12345").status_code == 404
     assert client.get("/api/missions/99999999999999999999999").status_code == 422
 
@@ -266,3 +266,205 @@ def test_services_share_one_store(settings):
         assert services.store.list_missions()[1] == 1  # still open after the app stopped
     finally:
         services.close()
+
+
+# --- bad input ------------------------------------------------------------------------------
+
+def concrete_paths(client) -> list[tuple[str, str]]:
+    """Every (method, path) of the spec that takes a body, with real ids filled in."""
+    mission = client.post("/api/missions", json={"site": "test", "goals": [{"node": 2}]}).json()
+    client.post("/api/sites/test/graph/nodes", json={"x": 1.0, "y": 1.0})  # makes version 1
+    values = {"site": "test", "node_id": "1", "edge_id": "100", "version": "1",
+              "mission_id": str(mission["id"])}
+    found = []
+    for template, operations in client.app.openapi()["paths"].items():
+        path = template.format(**values)
+        found += [(m.upper(), path) for m, op in operations.items() if "requestBody" in op]
+    return found
+
+
+@pytest.mark.parametrize("number", ["NaN", "Infinity", "-Infinity"])
+def test_non_finite_numbers_in_any_body_are_422(client, settings, number):
+    before = graph_file(settings).read_bytes()
+    paths = concrete_paths(client)
+    assert len(paths) >= 9  # PUT graph, validate, nodes, edges, routes, missions, goals, ...
+    for method, path in paths:
+        for body in (f'{{"x": {number}, "y": 0}}',
+                     f'{{"site": "test", "goals": [{{"x": {number}, "y": 0}}]}}',
+                     f'{{"type": "FeatureCollection", "features": [], "pad": [{number}]}}'):
+            answer = client.request(method, path, content=body,
+                                    headers={"content-type": "application/json"})
+            assert answer.status_code == 422, (method, path, body, answer.text)
+            assert number.lstrip("-") in answer.json()["detail"][0]["msg"]
+    assert graph_file(settings).read_bytes() != before  # the node added above, nothing else
+    assert b"NaN" not in graph_file(settings).read_bytes()
+    assert b"Infinity" not in graph_file(settings).read_bytes()
+
+
+def test_a_body_that_is_not_text_is_422(client):
+    answer = client.post("/api/missions", content=b'{"site": "\xff\xc0"}',
+                         headers={"content-type": "application/json"})
+    assert answer.status_code == 422 and "UTF-8" in answer.json()["detail"][0]["msg"]
+
+
+def test_validation_answers_carry_odd_inputs(client):
+    """A 422 echoes the input it refused: JSON-safe, and a huge text cut short."""
+    huge = "x" * 1_000_000
+    answer = client.post("/api/sites/test/graph/nodes", json={"x": 1, "y": 2,
+                                                              "metadata": {"name": huge}})
+    assert answer.status_code == 422
+    assert len(answer.content) < 5000
+    assert "1000000 characters" in answer.text
+
+
+@pytest.mark.parametrize("doc", [
+    {"type": "FeatureCollection", "features": []},
+    {"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"id": 1}, "geometry": {"type": "Point",
+                                                                  "coordinates": [0, 0]}}]},
+])
+def test_a_graph_without_nodes_or_edges_is_refused(client, settings, doc):
+    before = graph_file(settings).read_bytes()
+    answer = client.put("/api/sites/test/graph", json=doc)
+    assert answer.status_code == 422
+    codes = {p["code"] for p in answer.json()["problems"] if p["severity"] == "error"}
+    assert codes == ({"no-nodes", "no-edges"} if not doc["features"] else {"no-edges"})
+    assert graph_file(settings).read_bytes() == before
+    report = client.post("/api/sites/test/graph/validate", json=doc).json()
+    assert not report["valid"] and {p["code"] for p in report["problems"]} >= codes
+
+
+def test_an_edit_may_not_take_the_last_edge_away(client, settings):
+    edges = [e["id"] for e in client.get("/api/sites/test/graph/edges").json()]
+    for edge_id in edges[:-1]:
+        assert client.delete(f"/api/sites/test/graph/edges/{edge_id}").status_code == 200
+    kept = graph_file(settings).read_bytes()
+    last = client.delete(f"/api/sites/test/graph/edges/{edges[-1]}")
+    assert last.status_code == 409
+    assert "without nodes or edges" in last.json()["detail"]
+    assert graph_file(settings).read_bytes() == kept
+
+
+@pytest.mark.parametrize(("metadata", "ok"), [
+    ({"name": "n" * 200}, True),
+    ({"name": "n" * 201}, False),
+    ({"name": ""}, False),
+    ({"name": 42}, False),
+    ({"description": "d" * 2000}, True),
+    ({"description": "d" * 2001}, False),
+    ({"notes": [[[[[[[[[["deep"]]]]]]]]]]}, False),
+    ({"k" * 101: 1}, False),
+])
+def test_names_and_texts_are_bounded(client, settings, metadata, ok):
+    answer = client.post("/api/sites/test/graph/nodes", json={"x": 1, "y": 2,
+                                                              "metadata": metadata})
+    assert answer.status_code == (201 if ok else 422), answer.text
+    saved = json.loads(graph_file(settings).read_text())
+    assert any(f["properties"].get("metadata") == metadata for f in saved["features"]) == ok
+
+
+def test_a_graph_document_with_an_overlong_goal_name_is_refused(client, settings):
+    doc = json.loads(graph_file(settings).read_text())
+    doc["features"][0]["properties"]["metadata"] = {"name": "B" * 5000}
+    answer = client.put("/api/sites/test/graph", json=doc)
+    assert answer.status_code == 422
+    assert [p["code"] for p in answer.json()["problems"] if p["severity"] == "error"] == [
+        "invalid-name"]
+
+
+def test_goals_by_name(client):
+    made = client.post("/api/missions", json={"site": "test", "goals": [
+        {"name": "Cafe Corner"}, {"name": "  dead   END "}]})
+    assert made.status_code == 201, made.text
+    goals = made.json()["goals"]
+    assert [(g["node"], g["name"]) for g in goals] == [(3, "Cafe Corner"), (5, "Dead End")]
+    assert goals[0]["requested"] == {"name": "Cafe Corner"}
+    route = client.post("/api/sites/test/routes", json={"start": {"node": 1},
+                                                        "goal": {"name": "cafe corner"}})
+    assert route.json()["nodes"] == [1, 2, 3]
+    typo = client.post("/api/missions", json={"site": "test", "goals": [{"name": "Cafe Cornr"}]})
+    assert typo.status_code == 404
+    assert typo.json()["detail"] == ("site 'test' has no goal named 'Cafe Cornr'; did you mean "
+                                     "'Cafe Corner'?")
+    unknown = client.post("/api/missions", json={"site": "test", "goals": [{"name": "Zoo"}]})
+    assert unknown.status_code == 404
+    assert "its goals are 'Cafe Corner', 'Dead End'" in unknown.json()["detail"]
+    too_long = client.post("/api/missions", json={"site": "test", "goals": [{"name": "x" * 201}]})
+    assert too_long.status_code == 422
+
+
+def test_a_name_shared_by_two_goals_asks_for_the_node(client):
+    client.patch("/api/sites/test/graph/nodes/4", json={"metadata": {"name": "Cafe Corner"}})
+    answer = client.post("/api/missions", json={"site": "test", "goals": [
+        {"name": "Cafe Corner"}]})
+    assert answer.status_code == 422
+    assert "(nodes 3, 4): give the node id" in answer.json()["detail"]
+
+
+def test_a_saved_graph_keeps_its_file_mode(client, settings):
+    path = graph_file(settings)
+    path.chmod(0o644)
+    assert client.post("/api/sites/test/graph/nodes", json={"x": 1, "y": 1}).status_code == 201
+    assert path.stat().st_mode & 0o777 == 0o644
+    path.chmod(0o640)
+    assert client.post("/api/sites/test/graph/nodes", json={"x": 2, "y": 1}).status_code == 201
+    assert path.stat().st_mode & 0o777 == 0o640
+
+
+def test_spec_declares_the_token_only_where_it_is_needed(tmp_path, settings):
+    local = create_app(settings).openapi()
+    assert "securitySchemes" not in local.get("components", {})
+    assert not [op for ops in local["paths"].values() for op in ops.values()
+                if "security" in op or "401" in op["responses"]]
+    exposed = create_app(service_settings(tmp_path, host="0.0.0.0", token="s3cret")).openapi()
+    assert exposed["components"]["securitySchemes"]["bearerToken"]["scheme"] == "bearer"
+    for path, operations in exposed["paths"].items():
+        for method, op in operations.items():
+            guarded = method != "get"
+            assert ("security" in op) == guarded and ("401" in op["responses"]) == guarded, (
+                method, path)
+
+
+def test_spec_documents_the_error_answers(client):
+    spec = client.app.openapi()
+    paths = spec["paths"]
+    ref = "#/components/schemas/"
+    node = paths["/api/sites/{site}/graph/nodes/{node_id}"]
+    for method in ("get", "patch", "delete"):
+        answers = node[method]["responses"]
+        assert {"404", "409", "422"} <= set(answers)
+        assert answers["404"]["content"]["application/json"]["schema"] == {"$ref": ref +
+                                                                          "ErrorOut"}
+        assert answers["422"]["content"]["application/json"]["schema"] == {
+            "$ref": ref + "UnprocessableOut"}
+    assert "409" in paths["/api/missions/{mission_id}/cancel"]["post"]["responses"]
+    assert "413" in paths["/api/sites/{site}/graph"]["put"]["responses"]
+    assert "413" not in paths["/api/sites/{site}/graph"]["get"]["responses"]
+    assert "HTTPValidationError" not in spec["components"]["schemas"]
+
+
+def test_422_bodies_match_their_schema(client):
+    from app.schemas import UnprocessableOut
+
+    malformed = client.post("/api/missions", json={"site": "test", "goals": [{"x": "east"}]})
+    refused = client.put("/api/sites/test/graph", json={"type": "FeatureCollection",
+                                                         "features": [{"type": "Feature"}]})
+    far = client.post("/api/sites/test/routes", json={"goal": {"x": 500.0, "y": 0.0}})
+    for answer in (malformed, refused, far):
+        assert answer.status_code == 422
+        body = UnprocessableOut.model_validate(answer.json())
+        assert body.detail
+    assert isinstance(UnprocessableOut.model_validate(malformed.json()).detail, list)
+    assert UnprocessableOut.model_validate(refused.json()).problems[0].code == "missing-id"
+
+
+def test_validate_uses_its_site(client):
+    doc = {"type": "FeatureCollection", "features": []}
+    assert client.post("/api/sites/nowhere/graph/validate", json=doc).status_code == 404
+    assert client.post("/api/sites/bare/graph/validate", json=doc).status_code == 200
+
+
+def test_405_lists_every_method_of_the_path(client):
+    answer = client.request("OPTIONS", "/api/sites/test/graph/nodes/1")
+    assert answer.status_code == 405
+    assert answer.headers["allow"] == "DELETE, GET, HEAD, PATCH"

@@ -11,6 +11,7 @@ from typing import Annotated, Any, TypeVar
 
 from fastapi import APIRouter, Body, HTTPException, Response, status
 
+from app.api.responses import GRAPH_EDIT
 from app.autonomy.graph import Edge, GraphProblem, NavGraph, Node, dumps_graph, validate_text
 from app.deps import GraphsDep, SiteDep, SiteGraphDep, VersionNo
 from app.schemas import (
@@ -32,12 +33,19 @@ from app.schemas import (
 from app.site_graphs import SiteGraph, SiteGraphs
 from sim.site import Site
 
-router = APIRouter(prefix="/sites/{site}/graph", tags=["graph"])
+router = APIRouter(prefix="/sites/{site}/graph", tags=["graph"], responses=GRAPH_EDIT)
 GEOJSON = "application/geo+json"
 T = TypeVar("T")
 GraphDocument = Annotated[dict[str, Any], Body(
-    description="A Nav2 Route Server GeoJSON FeatureCollection.",
-    examples=[{"type": "FeatureCollection", "features": []}])]
+    description="A Nav2 Route Server GeoJSON FeatureCollection (as a whole graph it needs "
+                "nodes and edges).",
+    examples=[{"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"id": 1}, "geometry": {
+            "type": "Point", "coordinates": [0.0, 0.0]}},
+        {"type": "Feature", "properties": {"id": 2}, "geometry": {
+            "type": "Point", "coordinates": [10.0, 0.0]}},
+        {"type": "Feature", "properties": {"id": 3, "startid": 1, "endid": 2}, "geometry": {
+            "type": "LineString", "coordinates": [[0.0, 0.0], [10.0, 0.0]]}}]}])]
 
 
 def problems_out(problems: list[GraphProblem]) -> list[ProblemOut]:
@@ -64,7 +72,8 @@ def saved_out(sg: SiteGraph) -> dict:
 
 def _edit(graphs: SiteGraphs, site: Site, change: Callable[[NavGraph], T],
           reason: str) -> tuple[SiteGraph, T]:
-    """Run an edit; unknown ids are 404 (GraphRejected is 422, see app.main)."""
+    """Run an edit; unknown ids are 404 (GraphRejected is 422, GraphWouldEmpty 409, see
+    app.main)."""
     try:
         return graphs.edit(site.name, change, reason)
     except KeyError as err:
@@ -83,14 +92,16 @@ def get_graph(sg: SiteGraphDep) -> Response:
 
 @router.put("", response_model=SavedOut)
 def replace_graph(site: SiteDep, graphs: GraphsDep, doc: GraphDocument) -> SavedOut:
-    """Replace the whole graph (validated; the previous one stays as a version)."""
+    """Replace the whole graph (validated; the previous one stays as a version). A graph
+    without nodes or without edges is refused, as Nav2 refuses it."""
     saved = graphs.replace(site.name, doc, reason="replaced through the API")
     return SavedOut(**saved_out(saved))
 
 
 @router.post("/validate", response_model=ValidationOut)
-def validate_graph(doc: GraphDocument) -> ValidationOut:
-    """Check a graph document without saving it."""
+def validate_graph(site: SiteDep, doc: GraphDocument) -> ValidationOut:
+    """Check a graph document as a replacement of this site's graph, without saving it: the
+    problems a PUT would report (and refuse it for, if there are errors)."""
     return validation_out(validate_text(json.dumps(doc)))
 
 
@@ -132,12 +143,14 @@ def add_node(site: SiteDep, graphs: GraphsDep, body: NodeCreate) -> NodeSavedOut
 @router.patch("/nodes/{node_id}", response_model=NodeSavedOut)
 def update_node(site: SiteDep, graphs: GraphsDep, node_id: int,
                 body: NodeUpdate) -> NodeSavedOut:
-    """Move a node (its edges follow) and/or merge its metadata."""
+    """Move a node (x, y or both; its edges follow) and/or merge its metadata."""
     def change(g: NavGraph) -> None:
         if node_id not in g.nodes:
             raise KeyError(f"no node {node_id}")
-        if body.x is not None:
-            g.move_node(node_id, body.x, body.y)
+        node = g.nodes[node_id]
+        if body.x is not None or body.y is not None:
+            g.move_node(node_id, node.x if body.x is None else body.x,
+                        node.y if body.y is None else body.y)
         if body.metadata:
             g.update_node_metadata(node_id, body.metadata)
 

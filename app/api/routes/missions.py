@@ -5,24 +5,37 @@ from typing import Annotated
 
 from fastapi import APIRouter, HTTPException, Query, status
 
+from app.api.responses import GOALS, INVALID, NO_MISSION, answer
 from app.deps import GraphsDep, MissionId, MissionsDep, StoreDep
 from app.mission_states import MissionState
-from app.schemas import EventOut, GoalsAdd, MissionCreate, MissionOut, MissionsOut, TelemetryOut
+from app.schemas import (
+    SITE_NAME,
+    EventOut,
+    GoalsAdd,
+    MissionCreate,
+    MissionOut,
+    MissionsOut,
+    TelemetryOut,
+)
 
 router = APIRouter(prefix="/missions", tags=["missions"])
 
 
-@router.post("", response_model=MissionOut, status_code=status.HTTP_201_CREATED)
+@router.post("", response_model=MissionOut, status_code=status.HTTP_201_CREATED,
+             responses=GOALS)
 def create_mission(missions: MissionsDep, graphs: GraphsDep, body: MissionCreate) -> MissionOut:
-    """Goals are node ids, map points or lat/lon; each is snapped and the route planned."""
+    """Goals are node ids, goal names, map points or lat/lon; each becomes a node (points snap
+    to the nearest) and the route is planned."""
     if body.site not in graphs.site_names():
         raise HTTPException(404, f"no site {body.site!r}")
     goals = [g.model_dump() for g in body.goals]
     return MissionOut.of(missions.create(body.site, goals))
 
 
-@router.get("", response_model=MissionsOut)
-def list_missions(store: StoreDep, site: str | None = None, state: MissionState | None = None,
+@router.get("", response_model=MissionsOut, responses=INVALID)
+def list_missions(store: StoreDep,
+                  site: Annotated[str | None, Query(pattern=SITE_NAME)] = None,
+                  state: MissionState | None = None,
                   limit: Annotated[int, Query(ge=1, le=500)] = 50,
                   offset: Annotated[int, Query(ge=0, le=10**9)] = 0) -> MissionsOut:
     """Newest first."""
@@ -30,23 +43,26 @@ def list_missions(store: StoreDep, site: str | None = None, state: MissionState 
     return MissionsOut(data=[MissionOut.of(m) for m in found], count=count)
 
 
-@router.get("/{mission_id}", response_model=MissionOut)
+@router.get("/{mission_id}", response_model=MissionOut, responses=NO_MISSION | INVALID)
 def get_mission(missions: MissionsDep, mission_id: MissionId) -> MissionOut:
     return MissionOut.of(missions.get(mission_id))
 
 
-@router.post("/{mission_id}/goals", response_model=MissionOut)
+@router.post("/{mission_id}/goals", response_model=MissionOut, responses=GOALS | answer(
+    404, "No such mission, or a goal names a node or goal the site's graph does not have."))
 def add_goals(missions: MissionsDep, mission_id: MissionId, body: GoalsAdd) -> MissionOut:
     """Append goals to a queued mission."""
     return MissionOut.of(missions.add_goals(mission_id, [g.model_dump() for g in body.goals]))
 
 
-@router.post("/{mission_id}/cancel", response_model=MissionOut)
+@router.post("/{mission_id}/cancel", response_model=MissionOut, responses=NO_MISSION | answer(
+    409, "The mission has finished already.") | INVALID)
 def cancel_mission(missions: MissionsDep, mission_id: MissionId) -> MissionOut:
     return MissionOut.of(missions.cancel(mission_id))
 
 
-@router.get("/{mission_id}/events", response_model=list[EventOut])
+@router.get("/{mission_id}/events", response_model=list[EventOut],
+            responses=NO_MISSION | INVALID)
 def mission_events(missions: MissionsDep, store: StoreDep, mission_id: MissionId,
                    after: Annotated[int, Query(ge=0, le=2**62)] = 0,
                    limit: Annotated[int, Query(ge=1, le=5000)] = 1000) -> list[EventOut]:
@@ -55,7 +71,8 @@ def mission_events(missions: MissionsDep, store: StoreDep, mission_id: MissionId
     return [EventOut.of(e) for e in store.events(mission_id, after, limit)]
 
 
-@router.get("/{mission_id}/telemetry", response_model=TelemetryOut)
+@router.get("/{mission_id}/telemetry", response_model=TelemetryOut,
+            responses=NO_MISSION | INVALID)
 def mission_telemetry(missions: MissionsDep, store: StoreDep, mission_id: MissionId,
                       max_rows: Annotated[int, Query(ge=1, le=100_000)] = 5000) -> TelemetryOut:
     """Recorded telemetry (time first), thinned evenly to at most `max_rows` rows."""

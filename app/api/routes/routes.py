@@ -4,11 +4,12 @@ import math
 
 from fastapi import APIRouter
 
+from app.api.responses import GOALS
 from app.deps import SettingsDep, SiteGraphDep
 from app.planning import plan, resolve_goal, route_summary, start_goal
 from app.schemas import ResolvedGoalOut, RouteOut, RouteRequest
 
-router = APIRouter(prefix="/sites/{site}/routes", tags=["routes"])
+router = APIRouter(prefix="/sites/{site}/routes", tags=["routes"], responses=GOALS)
 
 
 @router.post("", response_model=RouteOut)

@@ -2,6 +2,7 @@
 
 from fastapi import APIRouter
 
+from app.api.responses import INVALID, SITE
 from app.autonomy.graph import GraphError
 from app.deps import GraphsDep, SiteDep
 from app.schemas import (
@@ -31,7 +32,7 @@ def list_sites(graphs: GraphsDep) -> list[SiteOut]:
     return out
 
 
-@router.get("/{site}", response_model=SiteDetail)
+@router.get("/{site}", response_model=SiteDetail, responses=SITE | INVALID)
 def get_site(site: SiteDep, graphs: GraphsDep) -> SiteDetail:
     """A site: origin, bounds, spawn and a summary of its graph."""
     try:
