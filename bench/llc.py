@@ -35,11 +35,11 @@ import numpy as np
 import torch
 
 from policies.checkpoints import CHECKPOINT_DIR, CheckpointError
-from policies.llc.config import LLCEnvConfig
-from policies.llc.env import LLCEnv
 from policies.llc.observe import FALL_CAUSES
 from policies.llc.policy import LLCPolicy
-from policies.llc.terrain import LEVELS, TILE, TYPES, level_parameter
+from policies.llc.training.env import LLCEnv
+from policies.llc.training.recipe import LLCEnvConfig
+from policies.llc.training.terrain import LEVELS, TILE, TYPES, level_parameter
 from sim import metrics
 from sim.robot import constants as rc
 
@@ -62,10 +62,10 @@ def command_grid() -> np.ndarray:
 def bench_env(policy: LLCPolicy, n: int, seed: int) -> LLCEnv:
     """The bench's environment for `policy`: the held-out terrain, robots drawn from `seed`,
     no command resampling, at the twin's 400 Hz whatever rate the policy was trained at,
-    through the policy's own gait prior and height scan."""
+    through the policy's own gait prior."""
     return LLCEnv(LLCEnvConfig(num_envs=n, terrain_seed=HELD_OUT_TERRAIN_SEED, seed=seed,
                                resample_probability=0.0, physics_dt=rc.PHYSICS_DT,
-                               gait_lateral_lift=policy.lateral_lift, far_scan=policy.far_scan))
+                               gait_lateral_lift=policy.lateral_lift))
 
 
 def mixed_tiles(episodes: int, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -85,13 +85,11 @@ def rollout(env: LLCEnv, policy: LLCPolicy, seconds: float, types, levels, comma
     teacher), `label_error` (steps, n) is the mean squared difference of the policy's
     actions from the labeller's on the same states, as DAgger scores them.
 
-    Each rollout draws its robots from its own `seed`: until the twelfth sitting they came
-    from where the previous rollout had left the generator, which depends on the policy (a
-    robot that falls or leaves the terrain is reset with new draws), so two policies met
-    other robots from the second rollout on (the same teacher's flat tracking read 0.293 and
-    0.315 in two student benches). Until the twenty-first sitting the figures were also
-    taken over the samples after a robot's end: a robot reset at its tile accelerated from
-    rest again, and a quarter of the cruising robots had driven onto the bumpy column.
+    Each rollout draws its robots from its own `seed`, not from where the previous rollout
+    left the generator (which depends on the policy: a robot that falls or leaves the
+    terrain is reset with new draws), so that two policies meet the same robots. Figures are
+    taken over the samples before a robot's end only: a robot reset at its tile would
+    accelerate from rest again, or drive on onto the bumpy column.
 
     Only terminations are falls: the episode limit is lifted for the rollout, and a robot
     that leaves the terrain (a time-out) stops being followed without counting as a fall."""
@@ -201,8 +199,7 @@ def cot_by_joint_friction(cot: np.ndarray, moving: np.ndarray, c1: np.ndarray,
     """The mean COT of the robots whose viscous joint friction C1 (`c1`, (n,)) lies under
     `split` and of those at or over it, over the samples `moving` ((T, n)); NaN for a half
     without samples. The teacher observes C1 and C2 and the student must infer them: the
-    committed student's COT gap to its teacher lay in the upper half of C1 (thirty-sixth
-    sitting, docs/llc.md)."""
+    student's COT gap to its teacher lay in the upper half of C1."""
     low = np.asarray(c1) < split
 
     def mean(robots: np.ndarray) -> float:
@@ -230,9 +227,8 @@ def falls_by_terrain(types: np.ndarray, fell: np.ndarray) -> dict[str, list[int]
 def falls_by_tile_at_fall(xy: np.ndarray) -> dict[str, int]:
     """Falls per terrain type of the tile under the robot when it fell (`xy`: (k, 2) map
     positions; "border" for the flat margin around the grid). At the mixed rollout's speeds
-    a robot leaves its start tile within seconds: of the twenty-fifth student's 13 falls on
-    seed 1 (twenty-sixth sitting), 6 were on a tile of another type than the start, and one
-    on the border."""
+    a robot leaves its start tile within seconds: of one student's 13 falls on seed 1, 6 were
+    on a tile of another type than the start, and one on the border."""
     column = np.floor(np.asarray(xy)[:, 0] / TILE).astype(int)
     row = np.floor(np.asarray(xy)[:, 1] / TILE).astype(int)
     inside = (column >= 0) & (column < len(TYPES)) & (row >= 0) & (row < LEVELS)
@@ -254,7 +250,7 @@ def falls_by_cause(causes: np.ndarray) -> dict[str, int]:
 def falls_by_command_speed(commands: np.ndarray, fell: np.ndarray) -> dict[str, list[int]]:
     """[falls, episodes] per band of commanded planar speed |(v_x, v_y)| (m/s): the mixed
     rollout draws speeds up to 2.8 m/s, above the paper's missions' 1.68 m/s mean, and the
-    twenty-fifth student's falls gather at the fast end (twenty-sixth sitting, docs/llc.md)."""
+    students' falls gather at the fast end."""
     speed = np.hypot(commands[:, 0], commands[:, 1])
     bands = {"<1": (0.0, 1.0), "1-1.5": (1.0, 1.5), "1.5-2": (1.5, 2.0), ">=2": (2.0, np.inf)}
     masks = {name: (speed >= lo) & (speed < hi) for name, (lo, hi) in bands.items()}
@@ -277,8 +273,8 @@ def speed_before_fall(v: np.ndarray, fell_at: np.ndarray, robots: np.ndarray) ->
 def falls_by_speed_before(speed: np.ndarray, commanded: np.ndarray) -> dict[str, int]:
     """Falls of robots still near their command over the second before ("at_speed": at
     least 75 % of it) and of robots held back below it, as at a riser they could not climb:
-    of the committed student's 10 falls on seeds 1-3, 4 came at a step edge at speed and 4
-    on stairs at 0.15-1.3 m/s against 2-2.4 commanded (thirty-fourth sitting)."""
+    of one student's 10 falls on seeds 1-3, 4 came at a step edge at speed and 4 on stairs
+    at 0.15-1.3 m/s against 2-2.4 commanded."""
     at_speed = np.asarray(speed) >= HELD_BACK * np.asarray(commanded)
     return {"at_speed": int(at_speed.sum()), "held_back": int((~at_speed).sum())}
 
@@ -339,9 +335,6 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
         raise CheckpointError(f"{folder}: the student and the teacher were trained with "
                               f"different gait priors (lateral lift {policy.lateral_lift} "
                               f"and {teacher.lateral_lift} rad): not a student and its teacher")
-    if teacher is not None and teacher.far_scan != policy.far_scan:
-        raise CheckpointError(f"{folder}: one of the student and the teacher has the far scan "
-                              f"and the other not: not a student and its teacher")
     env = bench_env(policy, n, seed)
     grid = command_grid()
     commands = np.resize(grid, (n, 3))
@@ -404,7 +397,7 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     episodes = 20 if quick else MIXED_EPISODES
     mixed_types, mixed_levels = mixed_tiles(episodes, n)
     # commands from the full training distribution (the env starts its command curriculum
-    # at half the ranges; until the fourth sitting the bench sampled those)
+    # at half the ranges)
     env.command_scale = 1.0
     mixed = rollout(env, policy, 10.0 if quick else MIXED_SECONDS, mixed_types, mixed_levels,
                     None, [seed, MIXED_SECTION])
@@ -425,15 +418,14 @@ def run_llc_bench(controller: str = "llc", quick: bool = False, seed: int = 1,
     result["crossed_per_level"] = {"robots_per_level": per_level}
     for section, (key, kind, duration, digits) in enumerate((
             ("max_step_up_m", "step_up", 6.0, 3), ("max_step_down_m", "step_down", 6.0, 3),
-            # max_slope_deg is the descent, max_slope_up_deg the climb (until the twenty-seventh
-            # sitting the slope tiles' names were swapped, and so were these two figures)
+            # max_slope_deg is the descent, max_slope_up_deg the climb
             ("max_slope_deg", "slope_down", 8.0, 1), ("max_slope_up_deg", "slope_up", 8.0, 1),
             ("max_stair_riser_m", "stairs_up", 8.0, 3)), start=3):
         best, crossed, _ = _max_crossed(env, policy, kind, duration, per_level, [seed, section])
         result[key] = round(best, digits)
         result["crossed_per_level"][kind] = crossed
     # commanded fast at stairs it cannot climb, a robot falls where at 1 m/s it stalls at a
-    # riser: the held-back falls of the mixed rollout (forty-fifth sitting)
+    # riser: the held-back falls of the mixed rollout
     best, crossed, fell = _max_crossed(env, policy, "stairs_up", FAST_STAIRS_SECONDS, per_level,
                                        [seed, FAST_STAIRS_SECTION], speed=FAST_STAIRS_SPEED)
     result["max_stair_riser_fast_m"] = round(best, 3)

@@ -23,7 +23,7 @@ from bench.llc import (
 )
 from policies.checkpoints import CHECKPOINT_DIR, CheckpointError
 from policies.llc.policy import LLCPolicy
-from policies.llc.terrain import TYPES
+from policies.llc.training.terrain import TYPES
 from sim.robot import constants as rc
 
 # seconds before a fall, (from, to): the windows the label error is averaged over
@@ -65,9 +65,9 @@ def run_llc_falls_bench(seed: int = 1, folder: Path | None = None,
     labeller = LLCPolicy(teacher or folder / "llc_teacher.pt", n)
     if labeller.group != "teacher" or student.group != "student":
         raise CheckpointError("expected a student checkpoint and a teacher checkpoint")
-    if labeller.lateral_lift != student.lateral_lift or labeller.far_scan != student.far_scan:
-        raise CheckpointError("the student and the teacher act through different gait priors "
-                              "or height scans: not a student and its teacher")
+    if labeller.lateral_lift != student.lateral_lift:
+        raise CheckpointError("the student and the teacher act through different gait priors: "
+                              "not a student and its teacher")
     env = bench_env(student, n, seed)
     types, levels = mixed_tiles(n, n)
     env.command_scale = 1.0

@@ -6,7 +6,9 @@ import typer
 
 from cli.common import JsonOption, MapsOption, QuickOption, emit, fail, maps_dir
 
-bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks that print figures.")
+bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks that print figures. The LLC's: "
+                        "`llc` (its figures against the targets) and the diagnostic `llc-falls` "
+                        "(the student's falls beside its teacher's).")
 
 
 @bench_app.command("sim")
@@ -78,45 +80,4 @@ def bench_llc_falls(as_json: JsonOption = False,
     try:
         emit(run_llc_falls_bench(seed, checkpoints, teacher), as_json)
     except CheckpointError as err:
-        fail(str(err))
-
-
-@bench_app.command("llc-labels")
-def bench_llc_labels(actor: Path = typer.Argument(..., help="Checkpoint that drives."),
-                     labeller: Path = typer.Argument(..., help="Checkpoint that labels its "
-                                                     "states (the student's teacher)."),
-                     as_json: JsonOption = False,
-                     seed: int = typer.Option(1, help="Seed of `bench llc` whose cruise at "
-                                              "1.5 m/s is replayed.")) -> None:
-    """Per action, a policy's mean in the flat cruise and its labeller's on the same states."""
-    from bench.llc_labels import run_llc_labels_bench
-    from policies.checkpoints import CheckpointError
-
-    try:
-        emit(run_llc_labels_bench(actor, labeller, seed), as_json)
-    except CheckpointError as err:
-        fail(str(err))
-
-
-@bench_app.command("llc-run")
-def bench_llc_run(run_dir: Path = typer.Argument(..., help="Folder of a teacher or student "
-                                                 "training run (its model_N.pt)."),
-                  like: Path = typer.Option(..., "--like", help="An exported checkpoint of "
-                                            "the run (its --out): architecture and gait prior."),
-                  every: int = typer.Option(1, help="Probe every K-th saved checkpoint (and "
-                                            "the last)."),
-                  seed: int = typer.Option(11, help="Seed of the probe's robots (not a "
-                                           "seed of `bench llc`'s figures)."),
-                  noise: float = typer.Option(0.0, help="Draw the actions around the mean "
-                                              "with this share of each checkpoint's action "
-                                              "std (1: as PPO's rollouts do)."),
-                  as_json: JsonOption = False) -> None:
-    """A run's saved checkpoints side by side: flat tracking, yaw, cruise COT, leg power and
-    the training reward a step of the cruise."""
-    from bench.llc_run import run_llc_run_bench
-    from policies.checkpoints import CheckpointError
-
-    try:
-        emit(run_llc_run_bench(run_dir, like, every=every, seed=seed, noise=noise), as_json)
-    except (CheckpointError, ValueError) as err:
         fail(str(err))

@@ -10,12 +10,6 @@ around each wheel's ground projection, `LLC_RING_RADII` with `LLC_RING_POINTS` p
 (52 per wheel, 208 in all), wheels in `sim.robot.constants.WHEEL_JOINTS` order (LF, RF, LH,
 RH), each ring starting at angle 0 (straight ahead) and going counter-clockwise.
 
-LLC far scan (a policy's option, not in Miki et al.): rings around the base itself,
-`LLC_FAR_RING_RADII` with `LLC_FAR_RING_POINTS` points each (72), in the same order. The
-wheel rings reach 0.48 m past each wheel, 0.79 m ahead of the base: at 2.5 m/s a quarter
-second, and braking to 1 m/s takes about 0.66 m (docs/llc.md, "Twenty-seventh sitting"). The
-far rings reach 1.5 m, 0.6 s ahead at that speed.
-
 HLC base scan (paper, "High-level Policy Details"): a grid reaching 3 m to the front and 1.5 m
 to the sides and back, at `HLC_SCAN_RESOLUTION`; shape `HLC_SCAN_SHAPE` = (rows along x from
 back to front, columns along y from right to left), flattened row-major. The policy sees the
@@ -31,9 +25,6 @@ LLC_RING_RADII = (0.08, 0.16, 0.26, 0.36, 0.48)  # m
 LLC_RING_POINTS = (6, 8, 10, 12, 16)
 LLC_POINTS_PER_WHEEL = sum(LLC_RING_POINTS)  # 52
 LLC_NUM_WHEELS = 4
-LLC_FAR_RING_RADII = (0.9, 1.2, 1.5)  # m around the base
-LLC_FAR_RING_POINTS = (20, 24, 28)
-LLC_FAR_POINTS = sum(LLC_FAR_RING_POINTS)  # 72
 
 HLC_SCAN_FRONT = 3.0  # m ahead of the base
 HLC_SCAN_BACK = 1.5  # m behind
@@ -57,11 +48,6 @@ def ring_offsets(radii=LLC_RING_RADII, points=LLC_RING_POINTS) -> np.ndarray:
 def wheel_ring_offsets() -> np.ndarray:
     """(52, 2) offsets of the ring pattern around one wheel, inner ring first."""
     return ring_offsets()
-
-
-def llc_far_scan_offsets() -> np.ndarray:
-    """(72, 2) base-frame sample points of the LLC far scan (rings around the base)."""
-    return ring_offsets(LLC_FAR_RING_RADII, LLC_FAR_RING_POINTS)
 
 
 def llc_wheel_scan_offsets(wheel_positions: np.ndarray) -> np.ndarray:
@@ -110,12 +96,9 @@ class ScanHistory:
         return np.stack(list(self.scans))
 
 
-def layout_metadata(far_scan: bool = False) -> dict:
-    """The layout as plain data, stored with checkpoints so that a mismatch is refused; the
-    far scan's rings only for a policy that has it."""
-    far = ({"llc_far_ring_radii": list(LLC_FAR_RING_RADII),
-            "llc_far_ring_points": list(LLC_FAR_RING_POINTS)} if far_scan else {})
+def layout_metadata() -> dict:
+    """The layout as plain data, stored with checkpoints so that a mismatch is refused."""
     return {"llc_ring_radii": list(LLC_RING_RADII), "llc_ring_points": list(LLC_RING_POINTS),
-            **far, "hlc_scan_front": HLC_SCAN_FRONT, "hlc_scan_back": HLC_SCAN_BACK,
+            "hlc_scan_front": HLC_SCAN_FRONT, "hlc_scan_back": HLC_SCAN_BACK,
             "hlc_scan_side": HLC_SCAN_SIDE, "hlc_scan_resolution": HLC_SCAN_RESOLUTION,
             "hlc_scan_shape": list(HLC_SCAN_SHAPE), "hlc_scan_history_s": list(HLC_SCAN_HISTORY_S)}

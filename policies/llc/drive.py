@@ -72,8 +72,6 @@ class LLCRunner:
         qpos, qvel = d.qpos[None], d.qvel[None]
         state = observe.robot_state(qpos, qvel, d.cfrc_ext[None], rl, self.ground)
         heights = observe.height_scan(qpos, d.xpos[None], rl, state["yaw"], self.ground)
-        far = (observe.far_height_scan(qpos, rl, state["yaw"], self.ground)
-               if self.policy.far_scan else None)
         cmd = np.asarray(command, float)[None]
         if self.policy.group == "teacher":
             wheels = d.xpos[rl.wheel_bodies, :2]
@@ -81,16 +79,12 @@ class LLCRunner:
             act = w.actuators
             return observe.teacher_observation(qpos, qvel, state, rl, heights, normals,
                                                self.actions, cmd, self.phase, 0.8,
-                                               act.c1[0, 0],
-                                               act.c2[0, 0], far)
+                                               act.c1[0, 0], act.c2[0, 0])
         accel, gyro = self.imu.read(d, rc.LLC_DT)
         q, qd = self.encoders.read(d)
-        def noisy(h):
-            return None if h is None else h + self.rng.normal(0.0, HEIGHT_NOISE, h.shape)
-
+        noisy = heights + self.rng.normal(0.0, HEIGHT_NOISE, heights.shape)
         return observe.student_observation(accel[None], gyro[None], q[None], qd[None],
-                                           self.actions, cmd, self.phase, noisy(heights),
-                                           noisy(far))
+                                           self.actions, cmd, self.phase, noisy)
 
     def step(self, command: np.ndarray) -> tuple[float, dict]:
         """One 50 Hz step: observe, act, 8 physics steps; returns mean positive power."""

@@ -3,18 +3,14 @@
 The training environment fills them from simulated ground truth (+ noise for the student);
 the mission runner fills the student's from the IMU, the encoders and the elevation map.
 Heights are `base_z - terrain_z - NOMINAL_BASE_HEIGHT`, clipped to +-1 m, at the points of
-`policies.observations.llc_wheel_scan_offsets` (rings around each wheel, yaw-aligned), and
-for a policy with the far scan also at `llc_far_scan_offsets` (rings around the base).
+`policies.observations.llc_wheel_scan_offsets` (rings around each wheel, yaw-aligned).
+docs/llc.md tabulates both groups and the action; tests/policies/test_llc_doc.py checks the
+tables against this module.
 """
 
 import numpy as np
 
-from policies.observations import (
-    LLC_FAR_POINTS,
-    LLC_NUM_WHEELS,
-    LLC_POINTS_PER_WHEEL,
-    layout_metadata,
-)
+from policies.observations import LLC_NUM_WHEELS, LLC_POINTS_PER_WHEEL, layout_metadata
 from sim.robot import constants as rc
 
 NUM_ACTIONS = 16  # 12 leg joint position targets, then 4 wheel velocity targets
@@ -24,7 +20,7 @@ WHEEL_ACTION_SCALE = 5.0  # rad/s per unit action (0.7 m/s), on top of the feed-
 # thigh offset + wheel offset of sim/robot/gen_robot_xml.py.
 WHEEL_Y = np.array([0.26 if leg[0] == "L" else -0.26 for leg in rc.LEGS])
 WHEEL_X = np.array([0.30 if leg[1] == "F" else -0.30 for leg in rc.LEGS])  # hips over wheels
-# Skid-steering prior (docs/llc.md, "Skid-steer kinematics"). With every wheel sliding on
+# Skid-steering prior (docs/llc.md, "Action"). With every wheel sliding on
 # isotropic Coulomb friction, the yaw moments balance at Omega = g omega y^2 / (x^2 + y^2)
 # for wheels at (+-x, +-y) = (+-0.30, +-0.26) m and a differential gain g, whatever the
 # friction: g = 2.33 turns at the command.
@@ -34,54 +30,40 @@ YAW_WHEEL_GAIN = 2.33
 # the hips by ~0.3 rad at kp 180 Nm/rad, so the robot sank and fell within 3 s with zero
 # action. Biasing the HAA targets against that push (for a left turn the front wheels +y,
 # the hind ones -y) kept zero action turning at about half the command for 5 s at mu 0.4
-# and 0.7, in place and at 0.5-1.5 m/s (fifth sitting). Full bias from |omega_z| >= 0.5
-# rad/s: Coulomb friction does not grow with the slip speed.
+# and 0.7, in place and at 0.5-1.5 m/s. Full bias from |omega_z| >= 0.5 rad/s: Coulomb
+# friction does not grow with the slip speed.
 SCRUB_HAA_BIAS = 0.3  # rad
 SCRUB_FULL_RATE = 0.5  # rad/s
 _HAA = np.array([rc.LEG_JOINTS.index(f"{leg}_HAA") for leg in rc.LEGS])
 _FRONT_SIGN = np.array([1.0 if leg[1] == "F" else -1.0 for leg in rc.LEGS])
-# Lateral gait (docs/llc.md, "Lateral gait prior"): the wheels cannot roll sideways, so
-# v_y is a diagonal trot whose hips sweep the feet across. A gait clock runs all the time
-# (phase in [0, 1), one period GAIT_PERIOD_S); the pair LF + RH swings in the first half,
-# RF + LH in the second. A swinging leg shortens (HFE +d, KFE -2d at the front, mirrored at
-# the back, d = GAIT_LIFT sin(pi s) over the swing's progress s: 9-11 cm at the wheel) and its
-# HAA goes from -A to +A while the stance legs' go back from +A to -A, A = GAIT_HAA_GAIN
-# v_y T / (4 L) for a leg length L, clipped to GAIT_MAX_HAA. The lift fades in over
-# |v_y| < GAIT_FULL_SPEED so that the prior is continuous in the command. Measured with zero
-# action at mu 0.8, 200 Hz, 5 s (sixth sitting): all commands stayed up; v_y 0.27 / -0.22
-# m/s for +-0.6 in place, 0.28 at v_x -1, 0.55 at 2.5 m/s; 0.18-0.30 at mu 0.7-1.0, and
-# hardly any at mu 0.4 (the stance wheels slip).
-# Sideways the swing wheels dragged: zero action in the bench's environment (400 Hz, robots
-# of seed 1, seconds 1-5) moved 0.25 / -0.29 m/s for +-0.6 in place with a lift of 0.25 rad,
-# 0.38 / -0.40 with 0.35, 0.53 / -0.54 with 0.45 and 0.68 / -0.60 with 0.55, none falling;
-# every teacher trained on 0.25 stepped at ~0.3 m/s. A higher lift in the turning trot
-# over-turned (1.32 rad/s for 1 in place) and slowed it at speed (0.8 m/s for 2 at -1 rad/s
-# against 1.3), so the lateral lift is its own parameter (fourteenth sitting): a policy's own
-# (`LLCEnvConfig.gait_lateral_lift`, `citynav train llc-teacher --lateral-lift`), recorded in
-# its checkpoint's layout; GAIT_LIFT by default and for the committed pair, whose
-# checkpoints predate the parameter. With a lift of 0.5 the cells that add +-1 rad/s to v_y
-# tracked worse (0.37 -> 0.47-0.50 m/s): the larger lift won there too, so since the
-# fifteenth sitting the lateral lift blends into GAIT_LIFT as the turning trot fades in (the
-# same prior for a lift of GAIT_LIFT).
+# Lateral gait (docs/llc.md, "Action"): the wheels cannot roll sideways, so v_y is a
+# diagonal trot whose hips sweep the feet across. A gait clock runs all the time (phase in
+# [0, 1), one period GAIT_PERIOD_S); the pair LF + RH swings in the first half, RF + LH in
+# the second. A swinging leg shortens (HFE +d, KFE -2d at the front, mirrored at the back,
+# d = lift sin(pi s) over the swing's progress s) and its HAA goes from -A to +A while the
+# stance legs' go back from +A to -A, A = GAIT_HAA_GAIN v_y T / (4 L) for a leg length L,
+# clipped to GAIT_MAX_HAA. The lift fades in over |v_y| < GAIT_FULL_SPEED so that the prior
+# is continuous in the command. The sideways trot's lift is a policy's own (its layout
+# record; the recipe's `gait_lateral_lift`, 0.5 rad for the shipped pair): with GAIT_LIFT
+# the swing wheels dragged and zero action moved 0.25 m/s for 0.6, with 0.5 rad 0.53 m/s. A
+# higher lift over-turned the turning trot, so the lateral lift blends into GAIT_LIFT as the
+# turning trot fades in.
 GAIT_PERIOD_S = 0.3
 GAIT_LIFT = 0.25  # rad of HFE (twice that of KFE) at mid-swing
 GAIT_HAA_GAIN = 3.0
 GAIT_MAX_HAA = 0.35  # rad; the HAA range is +-0.6
 GAIT_FULL_SPEED = 0.2  # m/s of |v_y| for the full lift
 LATERAL_LIFT_WHILE_TURNING = "blends into the turning trot's lift as that fades in"
-# Stepping turns (docs/llc.md, "Turning trot", ninth sitting). Rolling, the robot turns only by
-# scrubbing its wheels sideways, and every teacher learned to cancel most of the skid-steer
-# prior instead (residuals of -3.4..-5.3 rad/s against the +-4.3 differential, hips against
-# the scrub bias) because scrubbing toppled robots. The same trot carries turning: a hip at
-# x along the base moves sideways at omega_z x, so each leg's sweep follows its own lateral
-# hip speed v_y + omega_z x. Stance feet then need no sideways slip, the wheels only the
-# kinematic differential (gain 1) and the hips no scrub bias. The trot fades in between
-# |omega_z| = TURN_GAIT_START and TURN_GAIT_FULL; slower turns keep rolling on the skid-steer
-# prior, so that course corrections do not make the robot step. Measured with zero action
-# at 200 Hz (48 robots, friction, payload and gains randomized, seconds 1-5): yaw rate
-# 0.94 / -0.97 rad/s for +-1 in place, 1.00 at 1 m/s, -1.06 at -1 m/s, 0.92 at 2 m/s (46
-# of 48 up), 0.44 for 0.5; the skid-steer prior alone gave 0.46 / -0.43, 0.38, -0.39 and
-# 0.17 (7 of 48 up).
+# Stepping turns. Rolling, the robot turns only by scrubbing its wheels sideways, and
+# teachers trained on the skid-steer prior alone learned to cancel most of it instead
+# because scrubbing toppled robots. The same trot carries turning: a hip at x along the base
+# moves sideways at omega_z x, so each leg's sweep follows its own lateral hip speed
+# v_y + omega_z x. Stance feet then need no sideways slip, the wheels only the kinematic
+# differential (gain 1) and the hips no scrub bias. The trot fades in between
+# |omega_z| = TURN_GAIT_START and TURN_GAIT_FULL; slower turns keep rolling on the
+# skid-steer prior, so that course corrections do not make the robot step. With zero action
+# (48 randomized robots) it turned 0.94 / -0.97 rad/s for +-1 in place, the skid-steer prior
+# alone 0.46 / -0.43.
 TURN_GAIT_START = 0.2  # rad/s
 TURN_GAIT_FULL = 0.5  # rad/s
 LEG_LENGTH = 2 * rc.THIGH_LENGTH * float(np.cos(rc.DEFAULT_LEG_POSITIONS[2] / 2))  # 0.459 m
@@ -124,31 +106,24 @@ TEACHER_TERMS = (
 )
 STUDENT_OBS_DIM = sum(n for _, n in STUDENT_TERMS)
 TEACHER_OBS_DIM = sum(n for _, n in TEACHER_TERMS)
-# A policy's option, like its lateral lift (LLCEnvConfig.far_scan): heights on rings around
-# the base out to 1.5 m (policies/observations.py), after the wheel rings, for both groups.
-FAR_HEIGHTS_TERM = ("far_heights", LLC_FAR_POINTS)
 
 
-# The teacher's observations with the joint friction told (LLCEnvConfig.actor_told_friction):
-# what the actor of a told PPO stage reads; the teacher's layout.
-TOLD_TEACHER_GROUP = "teacher_told"
+def group_terms(group: str) -> tuple:
+    """The (name, size) terms of an observation group ("teacher" or "student")."""
+    return {"teacher": TEACHER_TERMS, "student": STUDENT_TERMS}[group]
 
 
-def group_terms(group: str, far_scan: bool = False) -> tuple:
-    """The (name, size) terms of an observation group ("teacher", "student", or the told
-    teacher's)."""
-    terms = {"teacher": TEACHER_TERMS, TOLD_TEACHER_GROUP: TEACHER_TERMS,
-             "student": STUDENT_TERMS}[group]
-    return (*terms, FAR_HEIGHTS_TERM) if far_scan else terms
+def obs_dim(group: str) -> int:
+    return sum(n for _, n in group_terms(group))
 
 
-def obs_dim(group: str, far_scan: bool = False) -> int:
-    return sum(n for _, n in group_terms(group, far_scan))
-
-
-def far_scan_of(signature: dict) -> bool:
-    """Whether a checkpoint's layout record has the far scan."""
-    return FAR_HEIGHTS_TERM[0] in {t[0] for t in signature.get("teacher_terms", [])}
+def term_slices(terms) -> dict[str, slice]:
+    """{name: columns} of each term of a layout's (name, size) terms."""
+    slices, start = {}, 0
+    for name, size in terms:
+        slices[str(name)] = slice(start, start + int(size))
+        start += int(size)
+    return slices
 
 
 def turn_gait_fraction(commands: np.ndarray) -> np.ndarray:
@@ -246,37 +221,28 @@ def concat_terms(terms: tuple, values: dict[str, np.ndarray]) -> np.ndarray:
     return np.concatenate(parts, axis=-1).astype(np.float32)
 
 
-def lateral_lift_of(signature: dict) -> float | None:
-    """The lateral lift a checkpoint's layout records; None for one trained before the
-    fourteenth sitting, whose lateral trot lifted by GAIT_LIFT."""
-    return signature.get("leg_feedforward", {}).get("trot_gait", {}).get("lateral_lift")
-
-
 def policy_lateral_lift(signature: dict) -> float:
-    """The lateral lift to run a checkpoint with."""
-    lift = lateral_lift_of(signature)
-    return GAIT_LIFT if lift is None else float(lift)
+    """The lateral lift a checkpoint's layout record gives its policy (rad of HFE)."""
+    return float(signature["leg_feedforward"]["trot_gait"]["lateral_lift"])
 
 
 def expected_signature(found: dict) -> dict:
     """The code's layout for a checkpoint whose file records `found` (`load_checkpoint`):
-    everything must agree but the gait prior and the far scan, which are the policy's own."""
-    return layout_signature(lateral_lift_of(found), far_scan_of(found))
+    everything must agree but the lateral lift, which is the policy's own."""
+    lift = found.get("leg_feedforward", {}).get("trot_gait", {}).get("lateral_lift")
+    return layout_signature(GAIT_LIFT if lift is None else lift)
 
 
-def layout_signature(lateral_lift: float | None = GAIT_LIFT, far_scan: bool = False) -> dict:
-    """What a checkpoint must agree with to be loaded (see checkpoints.py). A policy's gait
-    prior is its own: `lateral_lift` None is the layout of the checkpoints from before it was
-    a parameter (their lateral trot lifted by GAIT_LIFT). So is the far scan."""
+def layout_signature(lateral_lift: float) -> dict:
+    """What a checkpoint must agree with to be loaded (see checkpoints.py), for a policy
+    whose sideways trot lifts by `lateral_lift`."""
     trot = {"period_s": GAIT_PERIOD_S, "lift": GAIT_LIFT, "haa_gain": GAIT_HAA_GAIN,
             "max_haa": GAIT_MAX_HAA, "full_speed": GAIT_FULL_SPEED,
             "hip_x": WHEEL_X.tolist(), "turn_start": TURN_GAIT_START,
-            "turn_full": TURN_GAIT_FULL}
-    if lateral_lift is not None:
-        trot["lateral_lift"] = lateral_lift
-        trot["lateral_lift_while_turning"] = LATERAL_LIFT_WHILE_TURNING
-    return {"student_terms": [list(t) for t in group_terms("student", far_scan)],
-            "teacher_terms": [list(t) for t in group_terms("teacher", far_scan)],
+            "turn_full": TURN_GAIT_FULL, "lateral_lift": lateral_lift,
+            "lateral_lift_while_turning": LATERAL_LIFT_WHILE_TURNING}
+    return {"student_terms": [list(t) for t in STUDENT_TERMS],
+            "teacher_terms": [list(t) for t in TEACHER_TERMS],
             "num_actions": NUM_ACTIONS, "leg_action_scale": LEG_ACTION_SCALE,
             "wheel_action_scale": WHEEL_ACTION_SCALE,
             "wheel_feedforward": {"model": "(v_x - gain omega_z y) / r, gain from the "
@@ -290,4 +256,4 @@ def layout_signature(lateral_lift: float | None = GAIT_LIFT, far_scan: bool = Fa
             "nominal_base_height": NOMINAL_BASE_HEIGHT,
             "default_leg_positions": rc.DEFAULT_LEG_POSITIONS.tolist(),
             "command_ranges": {k: list(v) for k, v in COMMAND_RANGES.items()},
-            "height_scan": layout_metadata(far_scan)}
+            "height_scan": layout_metadata()}

@@ -13,7 +13,7 @@ import mujoco
 import numpy as np
 
 from policies.llc import layout
-from policies.observations import llc_far_scan_offsets, llc_wheel_scan_offsets
+from policies.observations import llc_wheel_scan_offsets
 from sim.actuators import NUM_LEG
 from sim.robot import constants as rc
 from sim.sensors import RobotIndex
@@ -78,7 +78,6 @@ def robot_state(qpos, qvel, cfrc_ext, rl: RobotLayout, ground: Ground) -> dict:
 
 
 _RING = llc_wheel_scan_offsets(np.zeros((1, 2)))[0]  # the pattern around one wheel
-_FAR_RINGS = llc_far_scan_offsets()
 
 
 def _heights_at(qpos, rl: RobotLayout, yaw: np.ndarray, ground: Ground,
@@ -104,20 +103,12 @@ def height_scan(qpos, xpos, rl: RobotLayout, yaw: np.ndarray, ground: Ground) ->
     return _heights_at(qpos, rl, yaw, ground, offsets)
 
 
-def far_height_scan(qpos, rl: RobotLayout, yaw: np.ndarray, ground: Ground) -> np.ndarray:
-    """(n, 72) heights at the far scan's rings around the base (layout.FAR_HEIGHTS_TERM)."""
-    offsets = np.broadcast_to(_FAR_RINGS, (len(qpos), *_FAR_RINGS.shape))
-    return _heights_at(qpos, rl, yaw, ground, offsets)
-
-
 def teacher_observation(qpos, qvel, state: dict, rl: RobotLayout, heights, normals, actions,
-                        commands, phase, friction, c1, c2, far_heights=None) -> np.ndarray:
-    """(n, teacher obs dim): noiseless proprioception, privileged state, heights, and the far
-    scan's heights where they are given (a policy with the far scan)."""
+                        commands, phase, friction, c1, c2) -> np.ndarray:
+    """(n, teacher obs dim): noiseless proprioception, privileged state and heights."""
     q, qd = qpos[:, rl.index.qpos_adr], qvel[:, rl.index.dof_adr]
     n = len(qpos)
-    far = far_heights is not None
-    return layout.concat_terms(layout.group_terms("teacher", far), {
+    return layout.concat_terms(layout.TEACHER_TERMS, {
         "angular_velocity": state["omega"], "gravity": state["gravity"],
         "leg_joint_positions": q[:, :NUM_LEG] - rc.DEFAULT_LEG_POSITIONS,
         "leg_joint_velocities": qd[:, :NUM_LEG], "wheel_velocities": qd[:, NUM_LEG:],
@@ -129,17 +120,15 @@ def teacher_observation(qpos, qvel, state: dict, rl: RobotLayout, heights, norma
         "ground_friction": np.asarray(friction, float).reshape(n, 1),
         "actuator_friction": np.stack([np.broadcast_to(c1, (n,)), np.broadcast_to(c2, (n,))],
                                       1),
-        "heights": heights, **({"far_heights": far_heights} if far else {})})
+        "heights": heights})
 
 
 def student_observation(accel, gyro, joint_q, joint_qd, actions, commands, phase,
-                        heights, far_heights=None) -> np.ndarray:
+                        heights) -> np.ndarray:
     """(n, student obs dim) from what the robot measures (already noisy where it is)."""
-    far = far_heights is not None
-    return layout.concat_terms(layout.group_terms("student", far), {
+    return layout.concat_terms(layout.STUDENT_TERMS, {
         "imu_linear_acceleration": accel, "imu_angular_velocity": gyro,
         "leg_joint_positions": joint_q[:, :NUM_LEG] - rc.DEFAULT_LEG_POSITIONS,
         "leg_joint_velocities": joint_qd[:, :NUM_LEG], "wheel_velocities": joint_qd[:, NUM_LEG:],
         "previous_actions": actions, "command": commands,
-        "gait_phase": layout.phase_features(phase), "heights": heights,
-        **({"far_heights": far_heights} if far else {})})
+        "gait_phase": layout.phase_features(phase), "heights": heights})

@@ -1,5 +1,10 @@
-"""The trained LLC for inference: load a committed checkpoint, act on observation vectors."""
+"""The trained LLC for inference: load a committed checkpoint, act on observation vectors.
 
+This is what a deployed robot (the mission runner, the HLC's training) imports: it loads no
+training module (`policies.llc.training`), which a test checks.
+"""
+
+import json
 from pathlib import Path
 
 import numpy as np
@@ -9,10 +14,23 @@ from tensordict import TensorDict
 
 from policies.checkpoints import CHECKPOINT_DIR, CheckpointError, load_checkpoint
 from policies.llc import layout
-from policies.llc.train import model_kwargs
 
 CONTROLLERS = {"llc": "llc_student.pt", "llc-student": "llc_student.pt",
                "llc-teacher": "llc_teacher.pt"}
+STUDENT_METADATA = "llc_student.json"
+CAPABILITY_KEYS = ("max_step_up_m", "max_step_down_m", "max_slope_deg", "max_stair_riser_m")
+
+
+def model_kwargs(arch: dict) -> dict:
+    """Keyword arguments of the rsl-rl model class for an architecture record."""
+    kw = {"hidden_dims": arch["hidden_dims"], "activation": arch["activation"],
+          "obs_normalization": arch["obs_normalization"]}
+    if arch.get("distribution"):
+        kw["distribution_cfg"] = dict(arch["distribution"])
+    if arch["class"] == "RNNModel":
+        kw.update(rnn_type=arch["rnn_type"], rnn_hidden_dim=arch["rnn_hidden_dim"],
+                  rnn_num_layers=arch["rnn_num_layers"])
+    return kw
 
 
 class LLCPolicy:
@@ -21,12 +39,10 @@ class LLCPolicy:
     def __init__(self, path: Path, num_robots: int = 1):
         payload = load_checkpoint(path, layout.expected_signature)
         self.lateral_lift = layout.policy_lateral_lift(payload["layout"])
-        self.far_scan = layout.far_scan_of(payload["layout"])
         arch = payload["architecture"]
         self.group = arch["obs_group"]
         self.obs_dim = arch["obs_dim"]
-        if self.group not in ("teacher", "student") or \
-                self.obs_dim != layout.obs_dim(self.group, self.far_scan):
+        if self.group not in ("teacher", "student") or self.obs_dim != layout.obs_dim(self.group):
             raise CheckpointError(f"{path}: observation size {self.obs_dim} for group "
                                   f"{self.group!r} does not match the layout")
         dummy = TensorDict({self.group: torch.zeros(1, self.obs_dim)}, batch_size=[1])
@@ -61,3 +77,18 @@ class LLCPolicy:
         x = torch.as_tensor(np.asarray(obs, dtype=np.float32)).reshape(-1, self.obs_dim)
         td = TensorDict({self.group: x}, batch_size=[len(x)])
         return self.model(td).numpy().astype(float)
+
+
+def capabilities(folder: Path = CHECKPOINT_DIR) -> dict:
+    """What the shipped student measurably handles, from its metadata (no weights loaded):
+    {"max_step_up_m", "max_step_down_m", "max_slope_deg", "max_stair_riser_m", "source"},
+    the minimum over the `citynav bench llc` seeds that `source` names."""
+    path = Path(folder) / STUDENT_METADATA
+    try:
+        block = json.loads(path.read_text())["capabilities"]
+    except (OSError, json.JSONDecodeError, KeyError, TypeError) as err:
+        raise CheckpointError(f"{path}: no readable capabilities block ({err})") from err
+    missing = [k for k in CAPABILITY_KEYS if not isinstance(block.get(k), int | float)]
+    if missing:
+        raise CheckpointError(f"{path}: capabilities lack {', '.join(missing)}")
+    return {**{k: float(block[k]) for k in CAPABILITY_KEYS}, "source": str(block.get("source", ""))}

@@ -24,8 +24,7 @@ from bench.llc import (
     wilson_interval,
 )
 from bench.llc_falls import error_before_falls, fall_overlap
-from bench.llc_labels import action_means
-from policies.llc.terrain import BORDER, LEVELS, TILE, TYPES
+from policies.llc.training.terrain import BORDER, LEVELS, TILE, TYPES
 from sim.robot import constants as rc
 
 
@@ -182,7 +181,7 @@ def test_falls_are_placed_on_the_tile_under_the_robot():
 
 
 def test_monotone_fit_pools_a_level_that_fewer_robots_cross_than_harder_ones():
-    # the eleventh sitting's slope probe, 10 robots per level: level 4's 4 of 10 lies below
+    # a slope probe of 10 robots per level: level 4's 4 of 10 lies below
     # the harder levels' 8 8 6 10 9; pooled with them, 45 of 60 = 0.75 from level 4 on
     crossed, robots = np.array([10, 10, 10, 9, 4, 8, 8, 6, 10, 9]), np.full(10, 10)
     fit = monotone_success(crossed, robots)
@@ -245,17 +244,3 @@ def test_the_label_error_is_averaged_over_windows_before_each_fall():
     # (0.5, 0.1) s: steps 6..25 of robot 0 (mean 15.5); robot 1 has none before its start
     assert before == pytest.approx(15.5)
     assert error_before_falls(error, fell_at, [], ((0.1, 0.0),)) == [None]
-
-
-def test_the_actors_and_the_labels_means_are_taken_per_action_over_the_kept_samples():
-    # 2 steps x 2 robots; robot 1's second step is not kept. Action 0: the actor 1, 1, 3 on
-    # the kept samples, the labels 0 each: means 5/3 and 0, squared difference (1+1+9)/3
-    actor, labels = np.zeros((2, 2, 16)), np.zeros((2, 2, 16))
-    actor[0, 0, 0], actor[0, 1, 0], actor[1, 0, 0], actor[1, 1, 0] = 1.0, 1.0, 3.0, 100.0
-    labels[..., 12] = 0.5  # the first wheel: labels 0.5, the actor 0
-    keep = np.array([[True, True], [True, False]])
-    means = action_means(actor, labels, keep)
-    assert list(means)[:2] == ["LF_HAA", "LF_HFE"] and list(means)[12] == "LF_WHEEL"
-    assert means["LF_HAA"] == {"actor": pytest.approx(5 / 3, abs=1e-4), "label": 0.0,
-                               "mse": pytest.approx(11 / 3, abs=1e-5)}
-    assert means["LF_WHEEL"] == {"actor": 0.0, "label": 0.5, "mse": 0.25}

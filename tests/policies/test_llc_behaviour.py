@@ -52,19 +52,16 @@ def _hold(flat, command, seconds: float = 3.0) -> tuple[float, float]:
 @pytest.mark.parametrize("omega", [1.0, -1.0])
 def test_student_turns_the_commanded_way(flat, omega):
     turned, _ = _hold(flat, (0.0, 0.0, omega))
-    # At least 2.5 rad in 3 s (3 rad would be perfect tracking). The ninth sitting's student,
-    # on the turning trot, turns 2.90 / -2.90 rad; the students that rolled to turn managed
-    # 1.43 / 1.45 (eighth sitting, floor 1.2), 2.08 (seventh) and 0.67 / 1.29 rad (fifth).
+    # At least 2.5 rad in 3 s (3 rad would be perfect tracking). On the turning trot the
+    # students turn 2.90 / -2.90 rad; those that rolled to turn managed 0.67-2.08 rad.
     assert np.sign(turned) == np.sign(omega)
     assert abs(turned) > 2.5
 
 
 @pytest.mark.parametrize("v_y", [0.6, -0.6])
 def test_student_steps_sideways_the_commanded_way(flat, v_y):
-    # The wheels cannot roll sideways: this is the lateral trot (docs/llc.md). The ninth
-    # sitting's student covers 0.88 / -0.93 m in 3 s (1.8 m would be perfect tracking), less
-    # than the eighth's 1.56 / -1.57 (floor 1.0 then) and about the seventh's 0.85 / -0.86
-    # (floor 0.5); the students before it had no gait for it.
+    # The wheels cannot roll sideways: this is the lateral trot (docs/llc.md). A student on
+    # the turning trot covered 0.88 / -0.93 m in 3 s (1.8 m would be perfect tracking).
     turned, sideways = _hold(flat, (0.0, v_y, 0.0))
     assert np.sign(sideways) == np.sign(v_y)
     assert abs(sideways) > 0.7

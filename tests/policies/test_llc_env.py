@@ -8,10 +8,10 @@ import pytest
 import torch
 
 from policies.llc import layout, observe
-from policies.llc.config import LLCEnvConfig, RewardScales
-from policies.llc.curriculum import CurriculumConfig, TerrainCurriculum
-from policies.llc.env import LLCEnv, build_training_model, sample_commands
-from policies.llc.terrain import (
+from policies.llc.training.curriculum import TerrainCurriculum
+from policies.llc.training.env import STAIRS_COLUMNS, LLCEnv, build_training_model, sample_commands
+from policies.llc.training.recipe import CurriculumConfig, LLCEnvConfig, RewardScales
+from policies.llc.training.terrain import (
     BORDER,
     LEVELS,
     RESOLUTION,
@@ -42,9 +42,8 @@ def test_reset_and_step_shapes_without_nan(env):
 
 
 def test_every_reward_term_is_logged_and_power_is_what_the_bench_counts():
-    # the power terms are off by default (docs/llc.md, tenth sitting): switched on here
-    scales = RewardScales(mechanical_power=1e-3, wheel_power_circulation=2e-3,
-                          idle_leg_power=3e-3, lin_vel_error=0.5)
+    # the circulation term is off in the recipe: switched on here
+    scales = RewardScales(wheel_power_circulation=2e-3, idle_leg_power=3e-3, lin_vel_error=0.5)
     env = LLCEnv(LLCEnvConfig(num_envs=2, num_threads=1, rewards=scales))
     # robot 0 on flat ground, robot 1 on a 25 deg descent, both driving off at 1 m/s with the
     # front wheels aimed faster than the hind ones, so that some wheels brake
@@ -57,8 +56,6 @@ def test_every_reward_term_is_logged_and_power_is_what_the_bench_counts():
     assert {f"/reward/{name}" for name in asdict(scales)} <= set(extras["log"])
     # it is the positive mechanical power that the COT of `bench llc` divides
     assert env.positive_power.min() > 0.0
-    assert extras["log"]["/reward/mechanical_power"] == pytest.approx(
-        -1e-3 * env.positive_power.mean())
     # the circulating wheel power is a part of the wheels' power, which is a part of it all
     assert (env.wheel_circulation >= 0.0).all()
     assert (env.wheel_circulation <= env.positive_power).all()
@@ -135,7 +132,7 @@ TROT_PHASES = np.array([0.125, 0.0, 0.25, 0.3, 0.125])
 
 
 def test_trot_gait_by_hand():
-    # The lateral lift of the checkpoints before the fourteenth sitting, 0.25 (GAIT_LIFT).
+    # A lateral lift of 0.25 (GAIT_LIFT, the fresh teacher's).
     # v_y = 0.6 m/s: HAA sweep A = 3 x 0.6 x 0.3 / (4 x 0.459) = 0.294 rad, full lift 0.25.
     # At phase 0.125 the pair LF + RH is a quarter into its swing: HAA -A (1 - 2 x 0.25) =
     # -0.147, shortened by 0.25 sin(pi / 4) = 0.177 rad of HFE (front +, hind -) and twice
@@ -209,7 +206,7 @@ def _zero_action_rates(env, commands: np.ndarray, friction: float, key: str, axi
 def test_zero_actions_step_sideways_on_the_prior(lift, slowest):
     # The lateral trot alone moves the base the commanded way at mu 0.8, payload and gains
     # randomized, and it stays up: 0.26-0.32 m/s either way for +-0.6 with the lift of 0.25,
-    # 0.36-0.88 with 0.5 (fourteenth sitting).
+    # 0.36-0.88 with 0.5.
     env = LLCEnv(LLCEnvConfig(num_envs=8, num_threads=1, gait_lateral_lift=lift))
     commands = np.tile([0.0, 0.6, 0.0], (8, 1))
     commands[4:, 1] = -0.6
@@ -230,7 +227,7 @@ def test_zero_actions_drive_forward_on_the_prior(env):
 def test_zero_actions_turn_both_ways_on_the_prior(env):
     # At mu 0.7 the stepping turn alone turns in place the commanded way at about the
     # command, payload and gains randomized: 0.71-0.89 rad/s for +1 and -0.59..-1.26 for -1
-    # over seconds 1-3 (ninth sitting), where rolling on the skid-steer prior turned at about
+    # over seconds 1-3, where rolling on the skid-steer prior turned at about
     # half of it. The base stays above 0.47 m (target 0.55 m).
     commands = np.tile([0.0, 0.0, 1.0], (8, 1))
     commands[4:, 2] = -1.0
@@ -312,15 +309,14 @@ def test_climbing_tiles_come_back_down_before_their_edge():
     assert t.height(valley + np.c_[along, 0 * along]) == pytest.approx(
         grade * np.array([0.0, 1.05, 1.3, 0.55]), abs=1e-9)
     # and the pyramid is the one the robot drives down from its peak (3 m of slope to a 1 m
-    # skirt; the samples next to the centre lie 5 cm out); the names were swapped until the
-    # twenty-seventh sitting
+    # skirt; the samples next to the centre lie 5 cm out)
     top = t.tile_center(np.array([TYPES.index("slope_down")]), np.array([4]))[0]
     assert t.height(top) == pytest.approx(2.95 * grade) and t.height(top + [3.5, 0]) == 0.0
 
 
 def test_no_tile_meets_its_neighbour_with_more_than_the_highest_step():
-    # before the twenty-seventh sitting the rim of the stairs up stood 8 risers (0.4-1.6 m)
-    # over the next tile: the largest jump between two 10 cm samples is now the 40 cm step
+    # the rim of a tile meets the next within a step: the largest jump between two 10 cm
+    # samples is the 40 cm step
     t = Terrain.generate(0)
     jumps = max(np.abs(np.diff(t.heights, axis=0)).max(), np.abs(np.diff(t.heights, axis=1)).max())
     assert jumps == pytest.approx(level_parameter("step_up", LEVELS - 1))
@@ -354,10 +350,11 @@ def test_minimal_criterion_filter_keeps_the_learnable_band():
 
 
 def test_a_too_hard_tile_is_played_and_its_level_above_opens_once_it_is_learnt():
-    """Like the stairs column of the twenty-fifth sitting: level 1 too hard (0.2 <= t_l), the
+    """Like the stairs column before the too-hard weight: level 1 too hard (0.2 <= t_l), the
     level above it shut. Weights 0.1 + 0.5 + 1.0 (flat) and 0.5 + 0.1 (stairs): level 1 gets
     0.1 / 2.2 of the resets, and once its episodes score above t_l the level above opens."""
-    cfg = CurriculumConfig(t_low=0.25, t_high=0.8, exploration=0.0, flat_warmup_episodes=0)
+    cfg = CurriculumConfig(t_low=0.25, t_high=0.8, exploration=0.0, flat_warmup_episodes=0,
+                           flat_share=0.0, stairs_share=0.0)
     cur = TerrainCurriculum(2, 3, cfg, seed=3)
     cur.load_state({"success": [[0.9, 0.5, -1], [0.5, 0.2, -1]], "episodes": 0})
     # flat: mastered 0.1, 0.5 in band, level 2 unseen but open (1.0); stairs: 0.5, 0.1, shut
@@ -376,7 +373,7 @@ def test_the_flat_share_is_added_to_the_flat_column_after_the_warm_up():
     exploration: the filter alone gives flat 1.6 / 2.2. With a share of 0.25, each of the three
     open flat levels gets 0.25 / 3 on top of 0.75 x its own, and stairs 0.75 x 0.6 / 2.2."""
     cfg = CurriculumConfig(t_low=0.25, t_high=0.8, exploration=0.0, flat_warmup_episodes=0,
-                           flat_share=0.25)
+                           flat_share=0.25, stairs_share=0.0)
     cur = TerrainCurriculum(2, 3, cfg, seed=4)
     cur.load_state({"success": [[0.9, 0.5, -1], [0.5, 0.2, -1]], "episodes": 0})
     p = cur.probabilities()
@@ -393,7 +390,7 @@ def test_the_flat_share_is_added_to_the_flat_column_after_the_warm_up():
 
 
 def test_the_stairs_share_is_spread_over_the_stairs_by_the_filter_weights():
-    """Filter weights: flat 0.1 + 0.5 + 1.0, steps 0.5 + 0.1 (level 2 shut), stairs 0.4 + 0.3 +
+    """Filter weights: flat 0.1 + 0.5 + 1.0, bumps 0.5 + 0.1 (level 2 shut), stairs 0.4 + 0.3 +
     1.0 (level 2 unseen but open): 3.9 in all. With shares 0.25 (flat) and 0.2 (stairs), each
     tile keeps 0.55 x its filter share; flat adds 0.25 / 3 a level, stairs 0.2 x w / 1.7."""
     cfg = CurriculumConfig(t_low=0.25, t_high=0.8, exploration=0.0, flat_warmup_episodes=0,
@@ -418,28 +415,11 @@ def test_the_stairs_share_is_spread_over_the_stairs_by_the_filter_weights():
         TerrainCurriculum(3, 3, replace(cfg, flat_share=0.9), stairs_columns=(2,))
 
 
-def test_the_steps_share_is_spread_over_the_step_columns_beside_the_stairs_share():
-    """The tiles of the stairs-share test, column 1 the steps: with shares 0.2 (stairs) and
-    0.3 (steps) each tile keeps 0.5 x its filter share; steps add 0.3 x w / 0.6 (0.5 + 0.1)."""
-    cfg = CurriculumConfig(t_low=0.25, t_high=0.8, exploration=0.0, flat_warmup_episodes=0,
-                           stairs_share=0.2, steps_share=0.3)
-    cur = TerrainCurriculum(3, 3, cfg, seed=4, stairs_columns=(2,), steps_columns=(1,))
-    cur.load_state({"success": [[0.9, 0.5, -1], [0.5, 0.2, -1], [0.4, 0.3, -1]], "episodes": 0})
-    p = cur.probabilities()
-    assert p[1] == pytest.approx([0.5 * 0.5 / 3.9 + 0.3 * 0.5 / 0.6,
-                                  0.5 * 0.1 / 3.9 + 0.3 * 0.1 / 0.6, 0.0])
-    assert p.sum(1) == pytest.approx([0.5 * 1.6 / 3.9, 0.5 * 0.6 / 3.9 + 0.3,
-                                      0.5 * 1.7 / 3.9 + 0.2])
-    with pytest.raises(ValueError, match="steps share 0.6: together at most 1"):
-        TerrainCurriculum(3, 3, replace(cfg, steps_share=0.6, flat_share=0.25))
-
-
-def test_the_env_names_the_stairs_and_step_columns_of_its_terrain():
-    from policies.llc.env import STAIRS_COLUMNS, STEP_COLUMNS
-    from policies.llc.terrain import TYPES
-
+def test_the_recipe_shares_are_the_shipped_stages_and_the_env_names_its_stairs():
+    # the shipped teacher and student stages drew 25 % of their resets onto flat ground and
+    # 15 % onto the stairs (columns stairs_up and stairs_down of the terrain)
+    assert (CurriculumConfig().flat_share, CurriculumConfig().stairs_share) == (0.25, 0.15)
     assert [TYPES[i] for i in STAIRS_COLUMNS] == ["stairs_up", "stairs_down"]
-    assert [TYPES[i] for i in STEP_COLUMNS] == ["step_up", "step_down"]
 
 
 def test_curriculum_state_round_trip_keeps_unseen_tiles_unseen():

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from policies.llc import layout, rewards
+from policies.llc import layout
+from policies.llc.training import rewards
 
 
 def test_lin_vel_tracking_moving_and_standing():
@@ -54,16 +55,8 @@ def test_regularization_terms():
     assert rewards.action_smoothness(t0, t1, t2)[0] == pytest.approx(-(0.01 + 0.01))
 
 
-def test_mechanical_power_counts_only_positive_joint_power():
-    # a wheel driving (4 Nm at 11 rad/s = 44 W), one braking (-1.7 Nm at 11 rad/s) and a leg
-    # joint pushed back (3 Nm at -2 rad/s): only the 44 W are spent, the rest is not recovered
-    tau, qd = np.array([[4.0, -1.7, 3.0]]), np.array([[11.0, 11.0, -2.0]])
-    assert rewards.mechanical_power(tau, qd)[0] == pytest.approx(-44.0)
-    assert rewards.mechanical_power(np.zeros((2, 3)), qd.repeat(2, 0)).tolist() == [0.0, 0.0]
-
-
 def test_wheel_power_circulation_is_what_driving_wheels_push_into_braking_ones():
-    # the tenth sitting's fight: hind wheels drive 4 Nm at 11 rad/s (44 W each), front ones
+    # hind wheels drive 4 Nm at 11 rad/s (44 W each), front ones
     # brake -0.8 and -1.0 Nm at 11 rad/s (8.8 and 11 W): 19.8 W flow from the hind wheels
     # through the ground into the front ones
     tau, qd = np.array([[-0.8, -1.0, 4.0, 4.0]]), np.full((1, 4), 11.0)

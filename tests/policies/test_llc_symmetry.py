@@ -5,9 +5,10 @@ import pytest
 import torch
 from tensordict import TensorDict
 
-from policies.llc import layout, symmetry
-from policies.llc.config import LLCEnvConfig
-from policies.llc.env import LLCEnv
+from policies.llc import layout
+from policies.llc.training import symmetry
+from policies.llc.training.env import LLCEnv
+from policies.llc.training.recipe import LLCEnvConfig
 from sim.world import standing_qpos
 
 
@@ -97,12 +98,13 @@ def test_mirrored_commands_give_mirrored_observations_in_the_simulator():
 def test_the_teacher_trains_on_mirrored_batches():
     from rsl_rl.utils import resolve_callable
 
-    from policies.llc.train import TeacherTrainConfig, teacher_runner_cfg
+    from policies.llc.training.recipe import TeacherConfig
+    from policies.llc.training.teacher import teacher_runner_cfg
 
-    cfg = teacher_runner_cfg(TeacherTrainConfig())["algorithm"]["symmetry_cfg"]
+    cfg = teacher_runner_cfg(TeacherConfig())["algorithm"]["symmetry_cfg"]
     assert cfg["use_data_augmentation"]
     assert resolve_callable(cfg["data_augmentation_func"]) is symmetry.augment
-    off = TeacherTrainConfig(symmetry_augmentation=False)
+    off = TeacherConfig(symmetry_augmentation=False)
     assert teacher_runner_cfg(off)["algorithm"]["symmetry_cfg"] is None
 
 

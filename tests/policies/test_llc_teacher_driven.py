@@ -1,4 +1,4 @@
-"""Teacher-driven robots in the student's DAgger rollouts (policies/llc/distillation.py)."""
+"""Teacher-driven robots in the student's DAgger rollouts (training/distillation.py)."""
 
 import pytest
 import torch
@@ -6,7 +6,7 @@ from rsl_rl.models import MLPModel
 from rsl_rl.storage import RolloutStorage
 from tensordict import TensorDict
 
-from policies.llc.distillation import StudentDistillation
+from policies.llc.training.distillation import StudentDistillation
 
 
 def _pair(robots: int, share: float) -> StudentDistillation:
@@ -40,13 +40,3 @@ def test_without_a_share_the_student_drives_every_robot():
     alg = _pair(4, 0.0)
     stepped = alg.act(TensorDict({"x": torch.zeros(4, 1)}, batch_size=[4]))
     assert stepped[:, 0].tolist() == pytest.approx([1.0] * 4, abs=1e-3)
-
-
-def test_the_falls_of_teacher_driven_robots_are_not_the_students_own():
-    alg = _pair(4, 0.25)  # robot 0 is driven by the teacher
-    obs = TensorDict({"x": torch.zeros(4, 1)}, batch_size=[4])
-    alg.act(obs)
-    alg.process_env_step(obs, torch.zeros(4), torch.tensor([True, True, False, True]),
-                         {"time_outs": torch.tensor([False, False, False, True])})
-    # robot 0 fell under the teacher, robot 1 under the student, robot 3 timed out
-    assert alg.falls[0].tolist() == [False, True, False, False]

@@ -17,9 +17,9 @@ def lin_vel_tracking(v_xy: np.ndarray, v_des: np.ndarray) -> np.ndarray:
     # Follow the horizontal velocity command; stand still (twice the reward) when it is zero.
     # The paper's progress bonus v_des . v is made a tent that peaks at |v_des|^2 where
     # v_des . v = |v_des|^2 and falls as fast on either side. Unbounded, it paid for
-    # overshooting (the first teacher drove 1.66 m/s for 1.5); capped at |v_des|^2, a base
+    # overshooting (an early teacher drove 1.66 m/s for 1.5); capped at |v_des|^2, a base
     # velocity that vibrates about its mean earned less than the cap unless the mean lay
-    # above the command (the second teacher drove 1.15 m/s for 1.0, 2.94 for 2.5).
+    # above the command (1.15 m/s for 1.0, 2.94 for 2.5).
     standing = np.linalg.norm(v_des, axis=1) < 0.05
     still = 2.0 * np.exp(-2.0 * np.sum(v_xy**2, axis=1))
     target = np.sum(v_des**2, axis=1)
@@ -31,9 +31,9 @@ def lin_vel_tracking(v_xy: np.ndarray, v_des: np.ndarray) -> np.ndarray:
 def lin_vel_error(v_xy: np.ndarray, v_des: np.ndarray) -> np.ndarray:
     # Penalize the horizontal velocity error |v_xy - v_des| (m/s), the figure `bench llc`
     # reports. lin_vel_tracking's exp(-2 e^2) is flat near e = 0 and its progress term ignores
-    # the error across the command, so it barely pays for the last 0.1-0.3 m/s: the
-    # twenty-third sitting's teachers trotted sideways with v_x 0.1-0.3 m/s above the command
-    # (docs/llc.md, twenty-fourth sitting). This one costs every 0.1 m/s the same.
+    # the error across the command, so it barely pays for the last 0.1-0.3 m/s: teachers
+    # trotted sideways with v_x 0.1-0.3 m/s above the command. This one costs every 0.1 m/s
+    # the same.
     return -np.linalg.norm(v_xy - v_des, axis=1)
 
 
@@ -62,19 +62,11 @@ def torque(tau: np.ndarray) -> np.ndarray:
     return -np.sum(tau**2, axis=1)
 
 
-def mechanical_power(tau: np.ndarray, qd: np.ndarray) -> np.ndarray:
-    # Penalize positive mechanical power, the numerator of COT_mech (W, all 16 joints): the
-    # paper's LLC is said to minimize it, and without it the teachers drove on flat ground
-    # with the hind wheels pushing against braking front ones.
-    return -metrics.positive_power(tau, qd)
-
-
 def wheel_power_circulation(tau_wheels: np.ndarray, qd_wheels: np.ndarray) -> np.ndarray:
-    # Penalize power that braking wheels absorb while others drive (W): the tenth sitting's
-    # teachers pushed ~44 W per hind wheel against front wheels braking ~20 W each at 1.5 m/s.
-    # Unlike mechanical_power it leaves the legs' stepping untaxed. The environment charges it
-    # on rollable ground only, as wheel_split: charged on all ground, the twenty-first
-    # sitting's teacher stage lost the 25 deg descent (17 deg on seed 1, 15 on seed 2).
+    # Penalize power that braking wheels absorb while others drive (W): teachers pushed
+    # ~44 W per hind wheel against front wheels braking ~20 W each at 1.5 m/s. It leaves the
+    # legs' stepping untaxed. The environment charges it on rollable ground only, as
+    # wheel_split: charged on all ground, a teacher stage lost the 25 deg descent.
     return -metrics.circulating_power(tau_wheels, qd_wheels)
 
 
@@ -82,9 +74,8 @@ def idle_leg_power(leg_power: np.ndarray, prior_stepping: np.ndarray,
                    rollable: np.ndarray) -> np.ndarray:
     # Penalize positive power of the 12 leg joints (W) where the ground lets the wheels roll
     # and the gait prior does not step: a driving robot's legs only hold its weight, which
-    # costs no mechanical work. The twenty-second sitting's teacher spent 30 W in its legs
-    # cruising at 1.5 m/s on flat ground, the seventeenth's 14 W; no other term costs those
-    # watts but mechanical_power, which taxes the wheels' friction as well.
+    # costs no mechanical work. Without it a teacher spent 30 W in its legs cruising at
+    # 1.5 m/s on flat ground, where an earlier one spent 14 W.
     return -leg_power * (1.0 - prior_stepping) * rollable
 
 
@@ -93,10 +84,9 @@ def wheel_split(wheel_targets: np.ndarray, wheel_contact: np.ndarray,
     # Penalize the squared difference of the front and hind wheel velocity targets on each
     # side ((rad/s)^2, LF-LH and RF-RH) where both wheels roll on rollable ground: in rigid
     # skid-steer the two wheels of a side roll at one speed, so any split is the wheel PD
-    # loops pushing against each other. The twelfth sitting's student aimed its hind wheels
-    # 0.8 rad/s above its front ones at 1.5 m/s (the sixteenth sitting's teacher 2.2), which
-    # cost 42 W (97 W) of circulating power; reward/wheel_power_circulation, a cost on those
-    # watts, did not move it in the thirteenth sitting.
+    # loops pushing against each other. A student aimed its hind wheels 0.8 rad/s above its
+    # front ones at 1.5 m/s (a teacher 2.2), which cost 42 W (97 W) of circulating power;
+    # reward/wheel_power_circulation, a cost on those watts, did not move it.
     front, hind = wheel_targets[:, :2], wheel_targets[:, 2:]
     rolling = wheel_contact[:, :2] & wheel_contact[:, 2:]
     return -np.sum((front - hind) ** 2 * rolling, axis=1) * rollable
@@ -130,9 +120,9 @@ def unprompted_stepping(wheel_contact: np.ndarray, prior_stepping: np.ndarray,
                         rollable: np.ndarray) -> np.ndarray:
     # Penalize wheels in the air where the ground lets them roll and the gait prior does not
     # step (layout.stepping_fraction): the paper's robot drives on flat ground and steps only
-    # where the terrain asks for it. Fine-tuned on the sideways trot, the fifteenth sitting's
-    # teacher leaned on its hind wheels for straight commands and a front wheel hopped off
-    # the ground by about a centimetre (contact 0.84 on flat ground).
+    # where the terrain asks for it. Trained on the sideways trot without it, a teacher leaned
+    # on its hind wheels for straight commands and a front wheel hopped off the ground by
+    # about a centimetre (contact 0.84 on flat ground).
     airborne = np.sum(~wheel_contact, axis=1)
     return -airborne * (1.0 - prior_stepping) * rollable
 

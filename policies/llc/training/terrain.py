@@ -9,9 +9,8 @@ leaves the tile centre meets:
   step_down (a 3 m pit or platform, 5 -> 40 cm); stairs_up / stairs_down (0.3 m treads,
   5 -> 20 cm risers).
 Every tile meets its neighbours within one of its own steps: the climbing tiles come back
-down to the ground before their edge (twenty-seventh sitting; before, the valley's rim and
-the top of the stairs up stood 0.4-1.6 m over the next tile, and robots that drove on fell
-off them).
+down to the ground before their edge (otherwise the valley's rim and the top of the stairs
+up would stand 0.4-1.6 m over the next tile, and robots that drive on fall off them).
 Heights are looked up in numpy (bilinear), so height scans need no ray casting. In MuJoCo,
 flat ground is a plane, steps and stairs are boxes, and only the bumpy and sloped columns are
 heightfields (hfield collisions cost ~3x more than boxes and planes); all heights are >= 0.
@@ -22,8 +21,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-# the column order is what saved curricula index; until the twenty-seventh sitting columns 2
-# and 3 were named the other way round (slope_up for the pyramid the robot drives down)
+# the column order is what saved curricula index
 TYPES = ("flat", "bumpy", "slope_down", "slope_up", "step_up", "step_down", "stairs_up",
          "stairs_down")
 LEVELS = 10
@@ -32,10 +30,9 @@ BORDER = 8.0  # flat margin around the grid, m
 RESOLUTION = 0.1  # m per heightfield sample
 HFIELD_TYPES = ("bumpy", "slope_down", "slope_up")
 STAIRS_TYPES = ("stairs_up", "stairs_down")  # curriculum.stairs_share
-STEP_TYPES = ("step_up", "step_down")  # curriculum.steps_share
 # ground where a lifted wheel is never needed (reward/unprompted_stepping, wheel_split):
 # bumps throw the wheels up, and on steep descents a leg lifted to brace may be the safe
-# gait (with the slopes counted, the sixteenth sitting's pair lost the 20 deg descent)
+# gait (with the slopes counted, a teacher-student pair lost the 20 deg descent)
 ROLLABLE_TYPES = ("flat",)
 STEP_HALF = 1.5  # m, half size of the pit / platform of the step tiles
 TREAD = 0.3  # m

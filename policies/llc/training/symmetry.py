@@ -9,8 +9,8 @@ robot with its left and right legs swapped; base-frame vectors then reflect like
 vectors (v_y flips), angular velocities are axial (omega_x and omega_z flip), HAA angles
 (axis x) flip while HFE, KFE and wheel angles (axis y) keep their sign, and the world-frame
 terrain normals flip their y component. A ring point of the height scan at angle a goes to
-the point at -a of the mirrored wheel's ring (of the far scan's ring around the base for its
-heights), and the gait clock is half a period on (the trot's diagonal pairs swap).
+the point at -a of the mirrored wheel's ring, and the gait clock is half a period on (the
+trot's diagonal pairs swap).
 """
 
 import numpy as np
@@ -18,7 +18,8 @@ import torch
 from tensordict import TensorDict
 
 from policies.llc import layout
-from policies.observations import LLC_FAR_RING_POINTS, LLC_POINTS_PER_WHEEL, LLC_RING_POINTS
+from policies.llc.training.told import TOLD_TEACHER_GROUP
+from policies.observations import LLC_POINTS_PER_WHEEL, LLC_RING_POINTS
 from sim.robot import constants as rc
 
 MIRRORED_LEG = [rc.LEGS.index(leg.translate(str.maketrans("LR", "RL"))) for leg in rc.LEGS]
@@ -34,8 +35,7 @@ def _per_wheel(width: int, sign: np.ndarray | None = None) -> tuple[np.ndarray, 
 
 
 def _ring_mirror(points=LLC_RING_POINTS) -> np.ndarray:
-    """Index of the mirror image (angle -a) of every point of a ring pattern (by default one
-    wheel's)."""
+    """Index of the mirror image (angle -a) of every point of one wheel's ring pattern."""
     index, start = [], 0
     for count in points:
         index.extend(start + (-np.arange(count)) % count)
@@ -78,7 +78,6 @@ TERM_MIRRORS = {
     "ground_friction": lambda: _identity(1),
     "actuator_friction": lambda: _identity(2),
     "heights": _heights,
-    "far_heights": lambda: (_ring_mirror(LLC_FAR_RING_POINTS), np.ones(sum(LLC_FAR_RING_POINTS))),
 }
 
 
@@ -100,15 +99,15 @@ def _torch_map(terms: tuple) -> tuple[torch.Tensor, torch.Tensor]:
     return torch.as_tensor(index), torch.as_tensor(sign, dtype=torch.float32)
 
 
-# by group and width: with and without the far scan (a policy's own)
-_MAPS = {(group, layout.obs_dim(group, far)): _torch_map(layout.group_terms(group, far))
-         for group in ("teacher", layout.TOLD_TEACHER_GROUP, "student") for far in (False, True)}
+_MAPS = {"teacher": _torch_map(layout.TEACHER_TERMS),
+         TOLD_TEACHER_GROUP: _torch_map(layout.TEACHER_TERMS),
+         "student": _torch_map(layout.STUDENT_TERMS)}
 _ACTION_MAP = tuple(torch.as_tensor(x) for x in _actions())
 
 
 def mirror(x: torch.Tensor, group: str) -> torch.Tensor:
     """Mirror a batch of observations of one group ("teacher", "student") or "actions"."""
-    index, sign = _ACTION_MAP if group == "actions" else _MAPS[(group, x.shape[-1])]
+    index, sign = _ACTION_MAP if group == "actions" else _MAPS[group]
     return x[..., index] * sign.to(x.dtype)
 
 

@@ -14,20 +14,20 @@ import torch
 from rsl_rl.env import VecEnv
 from tensordict import TensorDict
 
-from policies.llc import layout, observe, rewards
-from policies.llc.config import LLCEnvConfig
-from policies.llc.curriculum import TerrainCurriculum
-from policies.llc.terrain import (
+from policies.llc import layout, observe
+from policies.llc.training import rewards
+from policies.llc.training.curriculum import TerrainCurriculum
+from policies.llc.training.recipe import LLCEnvConfig
+from policies.llc.training.terrain import (
     BORDER,
     LEVELS,
     ROLLABLE_TYPES,
     STAIRS_TYPES,
-    STEP_TYPES,
     TILE,
     TYPES,
     Terrain,
 )
-from policies.llc.told import told_observation
+from policies.llc.training.told import TOLD_TEACHER_GROUP, told_observation
 from sim import metrics
 from sim.actuators import NUM_LEG, ActuatorModel
 from sim.robot import constants as rc
@@ -63,7 +63,6 @@ def sample_commands(rng: np.random.Generator, k: int, scale: float, cfg: LLCEnvC
 
 
 STAIRS_COLUMNS = tuple(TYPES.index(t) for t in STAIRS_TYPES)
-STEP_COLUMNS = tuple(TYPES.index(t) for t in STEP_TYPES)
 SUCCESS_FILTER = 0.2  # weight of a new velocity sample in the filtered velocity (50 Hz)
 
 
@@ -98,7 +97,7 @@ class LLCEnv(VecEnv):
                                         for leg in rc.LEGS])
         self.actuators = ActuatorModel(c.num_envs)
         self.curriculum = TerrainCurriculum(len(TYPES), LEVELS, c.curriculum, c.seed,
-                                            STAIRS_COLUMNS, STEP_COLUMNS)
+                                            STAIRS_COLUMNS)
         n = c.num_envs
         self.episode_length_buf = torch.zeros(n, dtype=torch.long)
         # steps since each robot's reset; episode_length_buf may start at random lengths
@@ -158,7 +157,7 @@ class LLCEnv(VecEnv):
             self.qfrc_applied[:, idx.dof_adr] = self.actuators.friction_torques(qd)
             self.batch.step(nstep=1)
             tau_sq += np.sum(tau**2, axis=1) / self.substeps
-            self.positive_power -= rewards.mechanical_power(tau, qd) / self.substeps
+            self.positive_power += metrics.positive_power(tau, qd) / self.substeps
             self.wheel_circulation -= rewards.wheel_power_circulation(
                 tau[:, NUM_LEG:], qd[:, NUM_LEG:]) / self.substeps
             self.leg_power += metrics.positive_power(tau[:, :NUM_LEG],
@@ -224,7 +223,6 @@ class LLCEnv(VecEnv):
             "orientation": rewards.orientation(s["rot"][:, 2, 2]),
             "base_height": rewards.base_height(s["height"]),
             "torque": -tau_sq,
-            "mechanical_power": -self.positive_power,
             "wheel_power_circulation": -self.wheel_circulation * rollable,
             "joint_motion": rewards.joint_motion(qd_legs, (qd_legs - self.qd_legs_prev)
                                                  / rc.LLC_DT),
@@ -258,13 +256,11 @@ class LLCEnv(VecEnv):
         s = self._state()
         xpos = self.batch.bind("xpos")
         heights = observe.height_scan(self.qpos, xpos, self.rl, s["yaw"], self.terrain.height)
-        far = (observe.far_height_scan(self.qpos, self.rl, s["yaw"], self.terrain.height)
-               if self.cfg.far_scan else None)
         normals = self.terrain.normal(xpos[:, self.rl.wheel_bodies, :2])
         teacher = observe.teacher_observation(
             self.qpos, self.qvel, s, self.rl, heights, normals, self.actions, self.commands,
             self.phase, self.friction[:, self.world_geoms[0], 0], self.actuators.c1[:, 0],
-            self.actuators.c2[:, 0], far)
+            self.actuators.c2[:, 0])
 
         def noisy(x, std):
             return x + rng.normal(0.0, std, x.shape)
@@ -280,18 +276,17 @@ class LLCEnv(VecEnv):
         student = observe.student_observation(
             noisy(accel, noise.accel), noisy(gyro, noise.gyro), noisy(q, joint_noise),
             noisy(qd, velocity_noise), self.actions, self.commands, self.phase,
-            noisy(heights + offset, noise.heights),
-            None if far is None else noisy(far + offset, noise.heights))
+            noisy(heights + offset, noise.heights))
         groups = {"teacher": torch.from_numpy(teacher), "student": torch.from_numpy(student)}
         if self.cfg.actor_told_friction is not None:
-            groups[layout.TOLD_TEACHER_GROUP] = torch.from_numpy(
-                told_observation(teacher, self.cfg.far_scan, self.cfg.actor_told_friction))
+            groups[TOLD_TEACHER_GROUP] = torch.from_numpy(
+                told_observation(teacher, self.cfg.actor_told_friction))
         return TensorDict(groups, batch_size=[n])
 
     def curriculum_state(self) -> dict:
-        """Terrain and command curricula, kept with the training state so that a later
-        sitting goes on where this one stopped instead of back at flat ground and half-range
-        commands."""
+        """Terrain and command curricula, kept with the training state so that a resumed run
+        or a new stage goes on where its source stopped instead of back at flat ground and
+        half-range commands."""
         return {"terrain": self.curriculum.state(), "command_scale": self.command_scale}
 
     def load_curriculum_state(self, state: dict) -> None:
