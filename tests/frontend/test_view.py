@@ -62,6 +62,7 @@ def test_cancelled_mission_is_not_extended(view, services):
 
 
 def test_authoring_adds_nodes_and_edges_and_saves(view, services):
+    before = graph_on_disk(services)
     view.set_mode("Author graph")
     a = view.add_node(5.0, -5.0)
     view.select(2)  # selection is now [a, 2]
@@ -69,9 +70,11 @@ def test_authoring_adds_nodes_and_edges_and_saves(view, services):
     edges = view.connect(both_ways=True)
     view.set_edges_between(speed_limit=0.5, cost=0.0)
     view.set_goal_name("Kiosk")  # names node 2
-    assert graph_on_disk(services) == graph_on_disk(services)  # nothing saved yet
+    assert view.dirty and a in view.draft.nodes
+    assert graph_on_disk(services) == before  # the edits live in the draft until saved
     assert a not in {f["properties"]["id"] for f in graph_on_disk(services)["features"]}
     problems = view.save()
+    assert graph_on_disk(services) != before
     saved = {f["properties"]["id"]: f["properties"] for f in graph_on_disk(services)["features"]}
     assert a in saved and all(e in saved for e in edges)
     assert saved[edges[0]]["metadata"] == {"speed_limit": 0.5}
