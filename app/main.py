@@ -1,7 +1,6 @@
 """The FastAPI application: `create_app()`; state is made in the lifespan, not at import.
 
-The API docs (/docs, /redoc) work without a network: their scripts and styles are served by the
-service itself (the `fastapi-offline` package bundles them).
+The API docs (/docs, /redoc) work without a network (see app.api.docs).
 """
 
 import math
@@ -15,9 +14,9 @@ from fastapi.encoders import jsonable_encoder
 from fastapi.exception_handlers import http_exception_handler
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse, Response
-from fastapi_offline import FastAPIOffline
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from app.api.docs import install_docs
 from app.api.main import api_router
 from app.api.openapi import install_openapi
 from app.api.routes import home
@@ -47,10 +46,10 @@ def create_app(settings: Settings | None = None, services: Services | None = Non
                 app.state.services.close()
 
     known = services.settings if services else settings or Settings()
-    app = FastAPIOffline(title="citynav", lifespan=lifespan,
-                         description="Navigation graphs, routes and missions for the citynav "
-                                     "robot. The 3D view runs on its own port (see the home "
-                                     "page).")
+    app = FastAPI(title="citynav", lifespan=lifespan, docs_url=None, redoc_url=None,
+                  description="Navigation graphs, routes and missions for the citynav robot. "
+                              "The 3D view runs on its own port (see the home page).")
+    install_docs(app)
     app.add_middleware(FiniteJson)
     app.add_middleware(BodySizeLimit, max_bytes=known.max_body_bytes)  # outermost: runs first
     app.include_router(api_router)

@@ -468,3 +468,17 @@ def test_405_lists_every_method_of_the_path(client):
     answer = client.request("OPTIONS", "/api/sites/test/graph/nodes/1")
     assert answer.status_code == 405
     assert answer.headers["allow"] == "DELETE, GET, HEAD, PATCH"
+
+
+@pytest.mark.parametrize("page", ["/docs", "/redoc"])
+def test_docs_pages_use_the_service_assets_only(client, page):
+    import re
+
+    answer = client.get(page)
+    assert answer.status_code == 200
+    assert "default-src 'self'" in answer.headers["content-security-policy"]
+    urls = re.findall(r'(?:src|href)="([^"]+)"', answer.text) + re.findall(
+        r"""(?:url|spec-url)\s*[:=]\s*['"]([^'"]+)['"]""", answer.text)
+    assert urls and all(u.startswith("/") for u in urls), urls
+    for url in urls:
+        assert client.get(url).status_code == 200, url
