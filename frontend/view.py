@@ -6,7 +6,9 @@ versioned). Authoring edits a draft copy of the graph; **Save** hands the draft 
 which refuses it with the problems listed when it has errors.
 
 Every action is a method taking map coordinates or ids (`add_goal`, `author_click`, `connect`,
-`save`, ...), so that tests drive the same code as clicks in the browser.
+`save`, ...), so that tests drive the same code as clicks in the browser. The draft and the mode
+are shared by every browser; each browser has its own selection (frontend/selection.py), named
+by its viser client id in `who` (LOCAL, for calls made without a browser, has its own too).
 """
 
 import logging
@@ -16,16 +18,19 @@ import threading
 
 import viser
 
-from app.autonomy.graph import GraphProblem, NavGraph
+from app.autonomy.graph import MAX_NAME, GraphProblem, NavGraph
 from app.planning import GoalError
 from app.services import Services
 from app.site_graphs import GraphRejected
 from app.store import InvalidTransition, Mission
 from frontend.panels import HELP, MODES, build_panels
 from frontend.scene import DashboardScene
+from frontend.selection import Selection
 from sim.world import World
 
 log = logging.getLogger("citynav.view")
+LOCAL = None
+"""`who` for calls made without a browser."""
 
 
 class ViewError(RuntimeError):
@@ -48,10 +53,12 @@ class DashboardView:
         self.mission_id: int | None = None
         self.draft: NavGraph | None = None
         self.dirty = False
-        self.selected: list[int] = []
-        self.gizmo: viser.TransformControlsHandle | None = None
+        self._selections: dict[int | None, Selection] = {
+            LOCAL: Selection(self.server.scene, None, prefix="/author/local")}
         self._set_camera()
         self._wire()
+        self.server.on_client_connect(self._connected)
+        self.server.on_client_disconnect(self._disconnected)
         services.graphs.subscribe(self._graph_changed)
         self.refresh()
 
@@ -62,44 +69,83 @@ class DashboardView:
     def stop(self) -> None:
         self.server.stop()
 
+    @property
+    def selected(self) -> list[int]:
+        """The local selection (calls made without a browser)."""
+        return self._selections[LOCAL].nodes
+
+    @property
+    def gizmo(self) -> viser.TransformControlsHandle | None:
+        """The local selection's drag gizmo."""
+        return self._selections[LOCAL].gizmo
+
+    def selection(self, who: int | None = LOCAL) -> list[int]:
+        """The nodes a browser (viser client id) has selected, in order."""
+        return list(self._selection(who).nodes)
+
+    def _selection(self, who: int | None) -> Selection:
+        try:
+            return self._selections[who]
+        except KeyError:
+            raise ViewError("this browser is no longer connected; reload the page") from None
+
+    def _connected(self, client: viser.ClientHandle) -> None:
+        """A browser's own selection line, inside the shared authoring folder."""
+        with self._lock, self.panels.author_folder:
+            text = client.gui.add_markdown("", order=self.panels.selection.order + 0.5)
+            self._selections[client.client_id] = Selection(
+                client.scene, text, prefix=f"/author/{client.client_id}")
+            self._show_selection(client.client_id)
+
+    def _disconnected(self, client: viser.ClientHandle) -> None:
+        with self._lock:
+            self._selections.pop(client.client_id, None)
+
     # --- wiring ---------------------------------------------------------------------------------
 
     def _wire(self) -> None:
         p = self.panels
         self.server.scene.on_click()(self._on_click)
-        p.mode.on_update(lambda _: self._guard(self.set_mode, p.mode.value))
-        actions = [(p.new_mission, self.new_mission), (p.cancel_mission, self.cancel_mission),
-                   (p.connect_one_way, lambda: self.connect(both_ways=False)),
-                   (p.connect_both, lambda: self.connect(both_ways=True)),
-                   (p.delete_node, self.delete_selected_node),
-                   (p.delete_edges, self.delete_edges_between),
-                   (p.apply_edge, lambda: self.set_edges_between(
-                       speed_limit=float(p.speed_limit.value), cost=float(p.cost.value))),
-                   (p.close_edges, lambda: self.close_edges_between(True)),
-                   (p.reopen_edges, lambda: self.close_edges_between(False)),
-                   (p.apply_name, lambda: self.set_goal_name(p.goal_name.value)),
-                   (p.save, self.save), (p.discard, self.discard),
-                   (p.restore, self.restore_previous)]
+        p.mode.on_update(lambda event: self._guard(self.set_mode, p.mode.value,
+                                                   who=event.client_id))
+        actions = [(p.new_mission, lambda who: self.new_mission()),
+                   (p.cancel_mission, lambda who: self.cancel_mission()),
+                   (p.connect_one_way, lambda who: self.connect(both_ways=False, who=who)),
+                   (p.connect_both, lambda who: self.connect(both_ways=True, who=who)),
+                   (p.delete_node, lambda who: self.delete_selected_node(who=who)),
+                   (p.delete_edges, lambda who: self.delete_edges_between(who=who)),
+                   (p.apply_edge, lambda who: self.set_edges_between(
+                       speed_limit=float(p.speed_limit.value), cost=float(p.cost.value),
+                       who=who)),
+                   (p.close_edges, lambda who: self.close_edges_between(True, who=who)),
+                   (p.reopen_edges, lambda who: self.close_edges_between(False, who=who)),
+                   (p.apply_name, lambda who: self.set_goal_name(p.goal_name.value, who=who)),
+                   (p.save, lambda who: self.save()), (p.discard, lambda who: self.discard()),
+                   (p.restore, lambda who: self.restore_previous())]
         for button, action in actions:
-            button.on_click(lambda _, act=action: self._guard(act))
+            button.on_click(lambda event, act=action: self._guard(act, event.client_id,
+                                                                  who=event.client_id))
 
-    def _guard(self, action, *args):
-        """Run a user action; refusals become notifications instead of tracebacks."""
+    def _guard(self, action, *args, who: int | None = LOCAL):
+        """Run a user action; refusals become notifications (to the browser that acted)
+        instead of tracebacks."""
         try:
             with self._lock:
                 return action(*args)
         except (ViewError, GoalError, InvalidTransition, GraphRejected, KeyError) as err:
             message = str(err.args[0]) if isinstance(err, KeyError) and err.args else str(err)
-            self._notify("Not done", message, "red")
+            self._notify("Not done", message, "red", who)
         return None
 
     def _on_click(self, event: viser.SceneClickEvent) -> None:
+        who = getattr(event, "client_id", LOCAL)
         if self.mode == MODES[0]:
             hit = self.scene.pick(event.ray_origin, event.ray_direction)
             if hit is not None:
-                self._guard(self.add_goal, float(hit[0]), float(hit[1]))
+                self._guard(self.add_goal, float(hit[0]), float(hit[1]), who=who)
         else:
-            self._guard(self.author_ray, event.ray_origin, event.ray_direction)
+            self._guard(lambda: self.author_ray(event.ray_origin, event.ray_direction, who=who),
+                        who=who)
 
     def _authorize(self) -> None:
         settings = self.services.settings
@@ -123,7 +169,8 @@ class DashboardView:
         if authoring and self.draft is None:
             self.draft = self.services.graphs.get(self.site.name).graph.copy()
             self.dirty = False
-        self.selected = []
+        for selection in self._selections.values():
+            selection.clear()
         self.refresh()
 
     # --- goals ----------------------------------------------------------------------------------
@@ -167,15 +214,13 @@ class DashboardView:
         lines = [f"**Mission {mission.id}** ({mission.state.value}), {len(mission.goals)} "
                  f"goal(s):"]
         for k, goal in enumerate(mission.goals):
-            label = goal["name"] or f"node {goal['node']}"
-            lines.append(f"{k + 1}. {label} (node {goal['node']})")
+            lines.append(f"{k + 1}. {goal_label(goal)}")
         plan = mission.plan
         lines.append(f"\nRoute {plan.get('length_m', 0):.0f} m, ETA "
                      f"{_duration(plan.get('eta_s', 0))}")
         self.panels.mission.content = "\n".join(lines)
         self.scene.show_route([tuple(p) for p in plan.get("points", [])])
-        self.scene.show_goals([(g["x"], g["y"], g["name"] or f"node {g['node']}")
-                               for g in mission.goals])
+        self.scene.show_goals([(g["x"], g["y"], goal_label(g)) for g in mission.goals])
 
     # --- authoring ------------------------------------------------------------------------------
 
@@ -184,35 +229,36 @@ class DashboardView:
             raise ViewError("switch to 'Author graph' first")
         return self.draft
 
-    def author_ray(self, origin, direction) -> None:
+    def author_ray(self, origin, direction, who: int | None = LOCAL) -> None:
         """A click while authoring: on a node selects it, elsewhere adds a node there."""
         draft = self._need_draft()
         node = self.scene.nearest_node_on_ray(draft, origin, direction)
         if node is not None:
-            self.select(node)
+            self.select(node, who=who)
             return
         hit = self.scene.pick(origin, direction)
         if hit is not None:
-            self.add_node(float(hit[0]), float(hit[1]))
+            self.add_node(float(hit[0]), float(hit[1]), who=who)
 
-    def add_node(self, x: float, y: float) -> int:
+    def add_node(self, x: float, y: float, who: int | None = LOCAL) -> int:
+        """A node at a map point, selected by `who`."""
         node = self._need_draft().add_node(round(x, 3), round(y, 3))
+        self._selection(who).pick(node.id)
         self._changed()
-        self.select(node.id)
         return node.id
 
-    def select(self, node_id: int) -> None:
+    def select(self, node_id: int, who: int | None = LOCAL) -> None:
         if node_id not in self._need_draft().nodes:
             raise ViewError(f"no node {node_id}")
-        self.selected = [n for n in self.selected if n != node_id][-1:] + [node_id]
-        self.refresh()
+        self._selection(who).pick(node_id)
+        self._show_selection(who)
 
     def move_node(self, node_id: int, x: float, y: float) -> None:
         self._need_draft().move_node(node_id, x, y)
         self._changed()
 
-    def connect(self, both_ways: bool) -> list[int]:
-        a, b = self._pair()
+    def connect(self, both_ways: bool, who: int | None = LOCAL) -> list[int]:
+        a, b = self._pair(who)
         draft = self._need_draft()
         ids = [draft.add_edge(a, b).id]
         if both_ways:
@@ -220,14 +266,15 @@ class DashboardView:
         self._changed()
         return ids
 
-    def delete_selected_node(self) -> None:
-        if not self.selected:
+    def delete_selected_node(self, who: int | None = LOCAL) -> None:
+        selection = self._selection(who)
+        if not selection.nodes:
             raise ViewError("select a node first")
-        self._need_draft().delete_node(self.selected.pop())
+        self._need_draft().delete_node(selection.nodes.pop())
         self._changed()
 
-    def delete_edges_between(self) -> int:
-        a, b = self._pair()
+    def delete_edges_between(self, who: int | None = LOCAL) -> int:
+        a, b = self._pair(who)
         draft = self._need_draft()
         edges = draft.edges_between(a, b)
         if not edges:
@@ -237,9 +284,10 @@ class DashboardView:
         self._changed()
         return len(edges)
 
-    def set_edges_between(self, speed_limit: float, cost: float) -> None:
+    def set_edges_between(self, speed_limit: float, cost: float,
+                          who: int | None = LOCAL) -> None:
         """Speed limit on the edges between the selection; cost > 0 fixes their cost."""
-        a, b = self._pair()
+        a, b = self._pair(who)
         draft = self._need_draft()
         edges = draft.edges_between(a, b)
         if not edges:
@@ -255,10 +303,10 @@ class DashboardView:
                 props.pop("overridable", None)
         self._changed()
 
-    def close_edges_between(self, closed: bool) -> None:
+    def close_edges_between(self, closed: bool, who: int | None = LOCAL) -> None:
         """Run-time closure of the saved edges between the selection (not a draft change)."""
         self._authorize()
-        a, b = self._pair()
+        a, b = self._pair(who)
         saved = self.services.graphs.get(self.site.name)
         edges = saved.graph.edges_between(a, b)
         if not edges:
@@ -266,12 +314,16 @@ class DashboardView:
         for edge_id in {e.id for e in edges}:
             self.services.graphs.set_closed(self.site.name, edge_id, closed)
 
-    def set_goal_name(self, name: str) -> None:
-        if not self.selected:
+    def set_goal_name(self, name: str, who: int | None = LOCAL) -> None:
+        """Name the last selected node as a goal (an empty name removes it)."""
+        selection = self._selection(who)
+        if not selection.nodes:
             raise ViewError("select a node first")
         name = name.strip()
+        if len(name) > MAX_NAME:
+            raise ViewError(f"a goal name has at most {MAX_NAME} characters ({len(name)} given)")
         self._need_draft().update_node_metadata(
-            self.selected[-1], {"name": name or None, "goal": True if name else None})
+            selection.nodes[-1], {"name": name or None, "goal": True if name else None})
         self._changed()
 
     def save(self) -> list[GraphProblem]:
@@ -286,7 +338,6 @@ class DashboardView:
             raise
         self.draft = saved.graph.copy()
         self.dirty = False
-        self.selected = [n for n in self.selected if n in self.draft.nodes]
         self.panels.problems.content = _problems_markdown(
             saved.problems, f"Saved as version {saved.version}")
         self.refresh()
@@ -295,7 +346,8 @@ class DashboardView:
     def discard(self) -> None:
         self.draft = self.services.graphs.get(self.site.name).graph.copy()
         self.dirty = False
-        self.selected = []
+        for selection in self._selections.values():
+            selection.clear()
         self.panels.problems.content = "Draft discarded."
         self.refresh()
 
@@ -316,10 +368,11 @@ class DashboardView:
         self.refresh()
         return older[0]
 
-    def _pair(self) -> tuple[int, int]:
-        if len(self.selected) != 2:
+    def _pair(self, who: int | None) -> tuple[int, int]:
+        nodes = self._selection(who).nodes
+        if len(nodes) != 2:
             raise ViewError("select two nodes (click one, then the other)")
-        return self.selected[0], self.selected[1]
+        return nodes[0], nodes[1]
 
     def _changed(self) -> None:
         self.dirty = True
@@ -328,50 +381,46 @@ class DashboardView:
     # --- drawing --------------------------------------------------------------------------------
 
     def refresh(self) -> None:
-        """Redraw the graph (the draft while authoring), the selection panel and the gizmo."""
+        """Redraw the graph (the draft while authoring), the panels and every selection."""
         saved = self.services.graphs.get(self.site.name)
         authoring = self.mode == MODES[1] and self.draft is not None
         graph = self.draft if authoring else saved.graph
-        self.scene.show_graph(graph, saved.router.closed_edges, tuple(self.selected))
+        self.scene.show_graph(graph, saved.router.closed_edges)
         self.panels.site.content = (
             f"**{self.site.name}**: {self.site.description}  \n{len(saved.graph.nodes)} nodes, "
             f"{len(saved.graph.edges)} edges, version {saved.version or '-'}")
         if authoring:
             state = "unsaved changes" if self.dirty else "no changes"
-            chosen = ", ".join(str(n) for n in self.selected) or "none"
-            self.panels.selection.content = f"Selected nodes: {chosen} ({state})"
-        self._place_gizmo(graph if authoring else None)
+            self.panels.selection.content = f"Draft of the graph ({state})"
+        for who in list(self._selections):
+            self._show_selection(who)
         if not authoring:
             self.show_mission(self._current_mission())
 
-    def _place_gizmo(self, graph: NavGraph | None) -> None:
-        if graph is None or not self.selected:
-            if self.gizmo is not None:
-                self.gizmo.remove()
-                self.gizmo = None
+    def _show_selection(self, who: int | None) -> None:
+        selection = self._selections.get(who)
+        if selection is None:
             return
-        node = graph.nodes[self.selected[-1]]
-        position = (node.x, node.y, self.scene.ground_z(node.x, node.y) + 0.4)
-        if self.gizmo is None:
-            self.gizmo = self.server.scene.add_transform_controls(
-                "/author/gizmo", scale=2.0, active_axes=(True, True, False),
-                disable_rotations=True, position=position)
-            self.gizmo.on_update(lambda event: self._guard(self._dragged, event.phase))
-        else:
-            self.gizmo.position = position
+        authoring = self.mode == MODES[1] and self.draft is not None
+        selection.show(self.scene, self.draft if authoring else None,
+                       lambda phase: self._guard(self._dragged, phase, who, who=who))
 
-    def _dragged(self, phase: str) -> None:
-        """The gizmo moves the selected node: its sphere follows, its edges on release."""
-        if self.draft is None or not self.selected or self.gizmo is None:
+    def _dragged(self, phase: str, who: int | None = LOCAL) -> None:
+        """A gizmo moves its browser's last selected node: the node's sphere and the markers
+        follow, its edges on release."""
+        selection = self._selections.get(who)
+        if self.draft is None or selection is None or not selection.nodes or (
+                selection.gizmo is None):
             return
-        x, y = (float(c) for c in self.gizmo.position[:2])
-        node_id = self.selected[-1]
+        x, y = (float(c) for c in selection.gizmo.position[:2])
+        node_id = selection.nodes[-1]
         self.draft.move_node(node_id, round(x, 3), round(y, 3))
         self.dirty = True
         if phase == "end":
             self.refresh()
         else:
             self.scene.move_node_marker(self.draft, node_id)
+            selection.draw_markers(self.scene, self.draft)
 
     def _graph_changed(self, site_name: str) -> None:
         """The saved graph changed (here, or through the REST API)."""
@@ -380,7 +429,6 @@ class DashboardView:
         with self._lock:
             if self.draft is not None and not self.dirty:
                 self.draft = self.services.graphs.get(site_name).graph.copy()
-                self.selected = [n for n in self.selected if n in self.draft.nodes]
             self.refresh()
 
     def _set_camera(self) -> None:
@@ -390,10 +438,19 @@ class DashboardView:
         z = self.scene.ground_z(cx, cy)
         self.scene.set_camera((cx, cy, z), (cx, cy - 0.45 * span, z + 0.6 * span))
 
-    def _notify(self, title: str, body: str, color: str) -> None:
+    def _notify(self, title: str, body: str, color: str, who: int | None = LOCAL) -> None:
+        """To the browser `who` (to every browser for LOCAL)."""
         log.info("%s: %s", title, body)
-        for client in self.server.get_clients().values():
-            client.add_notification(title, body, color=color, auto_close_seconds=6.0)
+        clients = self.server.get_clients()
+        for client_id, client in clients.items():
+            if who is LOCAL or client_id == who:
+                client.add_notification(title, body, color=color, auto_close_seconds=6.0)
+
+
+def goal_label(goal: dict) -> str:
+    """A resolved goal as it reads in the panel and the scene: "Bakery (node 65)", "node 65"."""
+    node, name = goal["node"], goal.get("name")
+    return f"{name} (node {node})" if name and name != f"node {node}" else f"node {node}"
 
 
 def _duration(seconds: float) -> str:

@@ -174,3 +174,62 @@ def test_dragging_the_gizmo_moves_the_selected_node(view):
     assert (node.x, node.y) == (12.0, 9.0) and view.dirty
     edge = view.draft.edges_with_id(102)[0]  # 2 -> 3 follows its end node
     assert edge.feature["geometry"]["coordinates"][0][-1] == [12.0, 9.0]
+
+
+def test_goal_labels_read_well(view, services):
+    view.add_goal(10.0, 0.5)  # node 2, unnamed
+    view.add_goal(9.5, 9.5)   # node 3, "Cafe Corner"
+    lines = view.panels.mission.content.splitlines()
+    assert "1. node 2" in lines and "2. Cafe Corner (node 3)" in lines
+    assert "node 2 (node 2)" not in view.panels.mission.content
+    services.graphs.edit("test", lambda g: g.update_node_metadata(4, {"goal": True}), "test")
+    mission = view.add_goal(0.0, 10.5)  # node 4: a goal without a name
+    assert mission.goals[-1]["name"] is None
+    assert view.panels.mission.content.splitlines()[-3] == "3. node 4"
+
+
+class FakeClient:
+    """What the view uses of a connected browser (its id, scene and panel)."""
+
+    def __init__(self, view, client_id):
+        self.client_id = client_id
+        self.scene = view.server.scene
+        self.gui = view.server.gui
+
+
+def test_each_browser_has_its_own_selection(view, services):
+    a, b = FakeClient(view, 7), FakeClient(view, 8)
+    view._connected(a)
+    view._connected(b)
+    view.set_mode("Author graph")
+    view.select(1, who=7)
+    view.select(2, who=7)
+    view.select(3, who=8)
+    assert (view.selection(7), view.selection(8), view.selected) == ([1, 2], [3], [])
+    text = {who: view._selections[who].text.content for who in (7, 8)}
+    assert text[7].startswith("Selected nodes: 1, 2 (a one-way edge goes from the first")
+    assert text[8].startswith("Selected nodes: 3 (click a node")
+    [edge] = view.connect(both_ways=False, who=7)
+    assert (view.draft.edges_with_id(edge)[0].start, view.draft.edges_with_id(edge)[0].end) == (
+        1, 2)
+    with pytest.raises(ViewError, match="select two nodes"):
+        view.connect(both_ways=False, who=8)  # b's one node is not a's pair
+    view.set_goal_name("Kiosk", who=8)
+    assert view.draft.nodes[3].name == "Kiosk" and view.draft.nodes[2].name is None
+    new = view.add_node(-10.0, 5.0, who=8)
+    assert view.selection(8) == [3, new] and view.selection(7) == [1, 2]
+    view.delete_selected_node(who=7)  # a's last: node 2
+    assert 2 not in view.draft.nodes and view.selection(7) == [1]
+    view._disconnected(a)
+    with pytest.raises(ViewError, match="no longer connected"):
+        view.select(1, who=7)
+    assert view.selection(8) == [3, new]
+
+
+def test_a_goal_name_is_bounded_in_the_view(view):
+    view.set_mode("Author graph")
+    view.select(3)
+    with pytest.raises(ViewError, match="at most 200 characters"):
+        view.set_goal_name("x" * 201)
+    view.set_goal_name("y" * 200)
+    assert view.draft.nodes[3].name == "y" * 200
