@@ -18,7 +18,6 @@ HELP = {
 class Panels:
     mode: viser.GuiDropdownHandle
     help: viser.GuiMarkdownHandle
-    token: viser.GuiTextHandle | None
     site: viser.GuiMarkdownHandle
     # goals
     goals_folder: viser.GuiFolderHandle
@@ -45,13 +44,13 @@ class Panels:
     problems: viser.GuiMarkdownHandle
 
 
-def build_panels(server: viser.ViserServer, needs_token: bool) -> Panels:
+def build_panels(server: viser.ViserServer) -> Panels:
+    """The panels every browser shares (each browser's token and selection lines are its own,
+    added by the view when it connects)."""
     gui = server.gui
     gui.configure_theme(control_width="large")
     mode = gui.add_dropdown("Mode", MODES, initial_value=MODES[0])
     help_text = gui.add_markdown(HELP[MODES[0]])
-    token = gui.add_text("Token", "", hint="The service token (needed for changes here).") \
-        if needs_token else None
     site = gui.add_markdown("")
 
     goals_folder = gui.add_folder("Mission")
@@ -83,7 +82,7 @@ def build_panels(server: viser.ViserServer, needs_token: bool) -> Panels:
         discard = gui.add_button("Discard draft")
         restore = gui.add_button("Restore previous version")
         problems = gui.add_markdown("")
-    return Panels(mode, help_text, token, site, goals_folder, mission, new_mission,
+    return Panels(mode, help_text, site, goals_folder, mission, new_mission,
                   cancel_mission, author_folder, selection, connect_one_way, connect_both,
                   delete_node, delete_edges, speed_limit, cost, apply_edge, close_edges,
                   reopen_edges, goal_name, apply_name, save, discard, restore, problems)

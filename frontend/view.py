@@ -47,7 +47,10 @@ class DashboardView:
         world = World(self.site, lidars=())  # the robot standing at the spawn, people placed
         self.scene = DashboardScene(self.server, world.model, world.data,
                                     environment_map=environment_map)
-        self.panels = build_panels(self.server, services.settings.requires_token)
+        self.panels = build_panels(self.server)
+        self._tokens: dict[int, viser.GuiTextHandle] = {}
+        self.local_token = ""
+        """The token for calls made without a browser (when the service is exposed)."""
         self._lock = threading.RLock()
         self.mode = MODES[0]
         self.mission_id: int | None = None
@@ -90,9 +93,15 @@ class DashboardView:
             raise ViewError("this browser is no longer connected; reload the page") from None
 
     def _connected(self, client: viser.ClientHandle) -> None:
-        """A browser's own selection line, inside the shared authoring folder."""
-        with self._lock, self.panels.author_folder:
-            text = client.gui.add_markdown("", order=self.panels.selection.order + 0.5)
+        """A browser's own token field (when the service is exposed: a shared field would show
+        one browser's token to all) and selection line (inside the shared authoring folder)."""
+        with self._lock:
+            if self.services.settings.requires_token:
+                self._tokens[client.client_id] = client.gui.add_text(
+                    "Token", "", hint="The service token (needed for changes here).",
+                    order=self.panels.help.order + 0.5)
+            with self.panels.author_folder:
+                text = client.gui.add_markdown("", order=self.panels.selection.order + 0.5)
             self._selections[client.client_id] = Selection(
                 client.scene, text, prefix=f"/author/{client.client_id}")
             self._show_selection(client.client_id)
@@ -100,6 +109,7 @@ class DashboardView:
     def _disconnected(self, client: viser.ClientHandle) -> None:
         with self._lock:
             self._selections.pop(client.client_id, None)
+            self._tokens.pop(client.client_id, None)
 
     # --- wiring ---------------------------------------------------------------------------------
 
@@ -109,7 +119,7 @@ class DashboardView:
         p.mode.on_update(lambda event: self._guard(self.set_mode, p.mode.value,
                                                    who=event.client_id))
         actions = [(p.new_mission, lambda who: self.new_mission()),
-                   (p.cancel_mission, lambda who: self.cancel_mission()),
+                   (p.cancel_mission, lambda who: self.cancel_mission(who)),
                    (p.connect_one_way, lambda who: self.connect(both_ways=False, who=who)),
                    (p.connect_both, lambda who: self.connect(both_ways=True, who=who)),
                    (p.delete_node, lambda who: self.delete_selected_node(who=who)),
@@ -120,8 +130,9 @@ class DashboardView:
                    (p.close_edges, lambda who: self.close_edges_between(True, who=who)),
                    (p.reopen_edges, lambda who: self.close_edges_between(False, who=who)),
                    (p.apply_name, lambda who: self.set_goal_name(p.goal_name.value, who=who)),
-                   (p.save, lambda who: self.save()), (p.discard, lambda who: self.discard()),
-                   (p.restore, lambda who: self.restore_previous())]
+                   (p.save, lambda who: self.save(who)),
+                   (p.discard, lambda who: self.discard()),
+                   (p.restore, lambda who: self.restore_previous(who))]
         for button, action in actions:
             button.on_click(lambda event, act=action: self._guard(act, event.client_id,
                                                                   who=event.client_id))
@@ -142,16 +153,18 @@ class DashboardView:
         if self.mode == MODES[0]:
             hit = self.scene.pick(event.ray_origin, event.ray_direction)
             if hit is not None:
-                self._guard(self.add_goal, float(hit[0]), float(hit[1]), who=who)
+                self._guard(self.add_goal, float(hit[0]), float(hit[1]), who, who=who)
         else:
             self._guard(lambda: self.author_ray(event.ray_origin, event.ray_direction, who=who),
                         who=who)
 
-    def _authorize(self) -> None:
+    def _authorize(self, who: int | None = LOCAL) -> None:
+        """Changes need the service token when it is exposed: the one `who` typed in."""
         settings = self.services.settings
         if not settings.requires_token:
             return
-        given = self.panels.token.value if self.panels.token else ""
+        field = self._tokens.get(who) if who is not LOCAL else None
+        given = self.local_token if who is LOCAL else (field.value if field else "")
         expected = settings.token.get_secret_value() if settings.token else ""
         if not given or not secrets.compare_digest(given.encode(), expected.encode()):
             raise ViewError("enter the service token in the panel to make changes")
@@ -175,9 +188,9 @@ class DashboardView:
 
     # --- goals ----------------------------------------------------------------------------------
 
-    def add_goal(self, x: float, y: float) -> Mission:
+    def add_goal(self, x: float, y: float, who: int | None = LOCAL) -> Mission:
         """A goal at a map point: extends the current queued mission, or starts a new one."""
-        self._authorize()
+        self._authorize(who)
         missions = self.services.missions
         goal = {"x": round(x, 3), "y": round(y, 3)}
         current = self._current_mission()
@@ -193,8 +206,8 @@ class DashboardView:
         self.mission_id = None
         self.show_mission(None)
 
-    def cancel_mission(self) -> None:
-        self._authorize()
+    def cancel_mission(self, who: int | None = LOCAL) -> None:
+        self._authorize(who)
         current = self._current_mission()
         if current is None:
             raise ViewError("no mission to cancel")
@@ -305,7 +318,7 @@ class DashboardView:
 
     def close_edges_between(self, closed: bool, who: int | None = LOCAL) -> None:
         """Run-time closure of the saved edges between the selection (not a draft change)."""
-        self._authorize()
+        self._authorize(who)
         a, b = self._pair(who)
         saved = self.services.graphs.get(self.site.name)
         edges = saved.graph.edges_between(a, b)
@@ -326,9 +339,9 @@ class DashboardView:
             selection.nodes[-1], {"name": name or None, "goal": True if name else None})
         self._changed()
 
-    def save(self) -> list[GraphProblem]:
+    def save(self, who: int | None = LOCAL) -> list[GraphProblem]:
         """Hand the draft to the service; errors refuse it (shown), warnings are listed."""
-        self._authorize()
+        self._authorize(who)
         draft = self._need_draft()
         try:
             saved = self.services.graphs.replace(self.site.name, draft.doc,
@@ -351,9 +364,9 @@ class DashboardView:
         self.panels.problems.content = "Draft discarded."
         self.refresh()
 
-    def restore_previous(self) -> int:
+    def restore_previous(self, who: int | None = LOCAL) -> int:
         """Restore the version saved before the current one; returns the version restored."""
-        self._authorize()
+        self._authorize(who)
         graphs = self.services.graphs
         current = graphs.get(self.site.name).version
         older = [v.version for v in graphs.versions(self.site.name)

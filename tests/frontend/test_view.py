@@ -127,7 +127,7 @@ def test_changes_need_the_token_when_exposed(tmp_path):
     try:
         with pytest.raises(ViewError, match="token"):
             view.add_goal(10.0, 0.0)
-        view.panels.token.value = "s3cret"
+        view.local_token = "s3cret"
         assert view.add_goal(10.0, 0.0).goals[0]["node"] == 2
     finally:
         view.stop()
@@ -233,3 +233,24 @@ def test_a_goal_name_is_bounded_in_the_view(view):
         view.set_goal_name("x" * 201)
     view.set_goal_name("y" * 200)
     assert view.draft.nodes[3].name == "y" * 200
+
+
+def test_each_browser_types_its_own_token(tmp_path):
+    """Exposed: the token field is each browser's own, so no browser sees another's token."""
+    services = Services.create(service_settings(tmp_path, host="0.0.0.0", token="s3cret"))
+    view = DashboardView(services, "test", host="127.0.0.1", port=free_port())
+    try:
+        a, b = FakeClient(view, 7), FakeClient(view, 8)
+        view._connected(a)
+        view._connected(b)
+        assert view._tokens[7] is not view._tokens[8]
+        view._tokens[7].value = "s3cret"
+        assert view.add_goal(10.0, 0.0, who=7).goals[0]["node"] == 2
+        assert view._tokens[8].value == ""
+        with pytest.raises(ViewError, match="token"):
+            view.add_goal(0.0, 11.0, who=8)
+        with pytest.raises(ViewError, match="token"):
+            view.add_goal(0.0, 11.0)  # the local token is not set either
+    finally:
+        view.stop()
+        services.close()
