@@ -5,7 +5,7 @@ them."""
 import difflib
 from dataclasses import asdict, dataclass
 
-from app.autonomy.routing import NoRoute, Route
+from app.autonomy.routing import NoRoute, Route, Router
 from app.site_graphs import SiteGraph
 
 
@@ -101,6 +101,24 @@ def plan(sg: SiteGraph, stops: list[ResolvedGoal], method: str = "astar") -> Rou
             raise GoalError(f"stop {i + 1} (node {b.node}) cannot be reached from stop {i} "
                             f"(node {a.node})") from None
     return route
+
+
+def avoided_for_llc(sg: SiteGraph, stops: list[ResolvedGoal], route: Route) -> list[dict]:
+    """The edges beyond the LLC's limits that the route would have taken without them (what the
+    capability-aware route avoids), with the reason for each."""
+    if not sg.beyond_llc:
+        return []
+    free = Router(sg.graph)
+    for edge_id in sg.router.closed_edges - sg.beyond_llc.keys():
+        free.close_edge(edge_id)
+    try:
+        unrestricted = free.route_through([s.node for s in stops])
+    except NoRoute:
+        return []
+    if unrestricted.edges == route.edges:
+        return []
+    return [{"edge": e, "reason": sg.beyond_llc[e]} for e in unrestricted.edges
+            if e in sg.beyond_llc]
 
 
 def start_goal(sg: SiteGraph) -> dict:

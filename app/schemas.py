@@ -277,6 +277,11 @@ class RouteRequest(Strict):
     method: Literal["astar", "dijkstra", "networkx"] = "astar"
 
 
+class AvoidedEdge(BaseModel):
+    edge: int
+    reason: str
+
+
 class RouteOut(BaseModel):
     start: ResolvedGoalOut
     goal: ResolvedGoalOut
@@ -286,6 +291,9 @@ class RouteOut(BaseModel):
     length_m: float
     cost: float
     eta_s: float
+    avoided: list[AvoidedEdge] = Field(
+        default_factory=list, description="Edges beyond the LLC's measured limits that the "
+        "route would have taken without them (they are closed for routing).")
 
 
 # --- missions -------------------------------------------------------------------------------
@@ -309,6 +317,7 @@ class PlanOut(BaseModel):
     cost: float = 0.0
     eta_s: float = 0.0
     graph_version: int | None = None
+    avoided: list[AvoidedEdge] = []
 
 
 class MissionOut(BaseModel):

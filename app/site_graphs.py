@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TypeVar
 
+from app.autonomy.capabilities import Capabilities, edges_beyond
 from app.autonomy.graph import (
     GraphError,
     GraphProblem,
@@ -62,6 +63,8 @@ class SiteGraph:
     problems: list[GraphProblem]
     version: int | None
     stat: tuple[int, int] | None = field(default=None, repr=False)
+    beyond_llc: dict[int, str] = field(default_factory=dict)
+    """Edges closed because they ask more than the LLC measurably does, with the reason."""
 
     @property
     def path(self) -> Path:
@@ -75,8 +78,11 @@ def empty_graph_doc(name: str) -> dict:
 class SiteGraphs:
     """Graphs of all sites under a maps folder, shared by the REST service and the 3D view."""
 
-    def __init__(self, maps_dir: Path, store: Store, versions_kept: int = 50):
+    def __init__(self, maps_dir: Path, store: Store, versions_kept: int = 50,
+                 capabilities: Capabilities | None = None):
         self.maps_dir = Path(maps_dir)
+        self.capabilities = capabilities
+        """The LLC's limits: edges beyond them are closed for routing (None: none closed)."""
         self.store = store
         self.versions_kept = versions_kept
         self._cache: dict[str, SiteGraph] = {}
@@ -229,14 +235,14 @@ class SiteGraphs:
             self.store.add_graph_version(site.name, content, "on disk before the edit",
                                          keep=self.versions_kept)
 
-    @staticmethod
-    def _index(site: Site, graph: NavGraph, problems: list[GraphProblem],
+    def _index(self, site: Site, graph: NavGraph, problems: list[GraphProblem],
                stat: tuple[int, int] | None, version: int | None,
                closures: frozenset[int]) -> SiteGraph:
+        beyond = edges_beyond(graph, self.capabilities) if self.capabilities else {}
         router = Router(graph)
-        for edge_id in closures & {e.id for e in graph.edges}:  # for the edges that remain
-            router.close_edge(edge_id)
-        return SiteGraph(site, graph, router, problems, version, stat)
+        for edge_id in (closures | beyond.keys()) & {e.id for e in graph.edges}:
+            router.close_edge(edge_id)  # for the edges that remain
+        return SiteGraph(site, graph, router, problems, version, stat, beyond)
 
     def _notify(self, name: str) -> None:
         """Tell the listeners, outside the lock; a failing listener fails no edit."""

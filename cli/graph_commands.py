@@ -55,25 +55,40 @@ def route(
     graph: Annotated[Path | None, typer.Option("--graph", help="Use this graph file.")] = None,
     method: Annotated[str, typer.Option(help=f"One of {', '.join(METHODS)}.")] = "astar",
     speed: Annotated[float, typer.Option(help="Nominal full speed for the ETA (m/s).")] = 1.5,
+    any_edge: Annotated[bool, typer.Option(
+        "--any-edge", help="Also route over edges beyond the committed LLC's limits.")] = False,
     maps: MapsOption = None, as_json: JsonOption = False,
 ) -> None:
-    """Shortest route between two nodes: node ids, edges, length (m), cost and ETA."""
+    """Shortest route between two nodes: node ids, edges, length (m), cost and ETA.
+
+    Edges whose metadata ask more than the committed LLC measurably does (stair risers, steps,
+    slopes) are closed unless --any-edge; `avoided` lists those the route would have taken.
+    """
+    from app.autonomy.capabilities import Capabilities, edges_beyond
     from app.autonomy.graph import GraphError, load_graph
     from app.autonomy.routing import NoRoute, Router
 
     path = _graph_file(site, graph, maps)
     try:
-        router = Router(load_graph(path))
-    except (OSError, GraphError) as err:
+        loaded = load_graph(path)
+        router = Router(loaded)
+        beyond = {} if any_edge else edges_beyond(loaded, Capabilities.of_committed_llc())
+    except (OSError, GraphError, ValueError) as err:
         fail(f"{path}: {err}")
     a, b = _node(router, source), _node(router, target)
     try:
+        unrestricted = router.shortest_path(a, b, method)
+        for edge_id in beyond:
+            router.close_edge(edge_id)
         found = router.shortest_path(a, b, method)
     except (KeyError, NoRoute, ValueError) as err:
-        fail(str(err).strip("'\""))
+        fail(str(err).strip("'\"") + (" (with the edges beyond the LLC's limits closed: "
+                                        f"{sorted(beyond)}; --any-edge opens them)"
+                                        if beyond else ""))
+    avoided = [{"edge": e, "reason": beyond[e]} for e in unrestricted.edges if e in beyond]
     emit({"from": a, "to": b, "nodes": list(found.nodes), "edges": list(found.edges),
           "length_m": round(found.length_m, 3), "cost": round(found.cost, 3),
-          "eta_s": round(found.eta_s(speed), 1)}, as_json)
+          "eta_s": round(found.eta_s(speed), 1), "avoided": avoided}, as_json)
 
 
 @graph_app.command("validate")

@@ -6,7 +6,7 @@ from fastapi import APIRouter
 
 from app.api.responses import GOALS
 from app.deps import SettingsDep, SiteGraphDep
-from app.planning import plan, resolve_goal, route_summary, start_goal
+from app.planning import avoided_for_llc, plan, resolve_goal, route_summary, start_goal
 from app.schemas import ResolvedGoalOut, RouteOut, RouteRequest
 
 router = APIRouter(prefix="/sites/{site}/routes", tags=["routes"], responses=GOALS)
@@ -17,6 +17,8 @@ def plan_route(sg: SiteGraphDep, settings: SettingsDep, body: RouteRequest) -> R
     """The cheapest route from `start` (default: the spawn) through `via` to `goal`.
 
     Points snap to the nearest node (up to `max_snap_m` for goals); an unreachable goal is 422.
+    Edges beyond what the committed LLC can do (stairs, steps, slopes) are closed; `avoided`
+    lists those the route would have taken otherwise.
     """
     if body.start is None:
         start = resolve_goal(sg, start_goal(sg), math.inf)
@@ -27,4 +29,5 @@ def plan_route(sg: SiteGraphDep, settings: SettingsDep, body: RouteRequest) -> R
     route = plan(sg, [start, *stops], body.method)
     summary = route_summary(route, settings.nominal_speed_mps)
     return RouteOut(start=ResolvedGoalOut(**start.to_dict()),
-                    goal=ResolvedGoalOut(**stops[-1].to_dict()), **summary)
+                    goal=ResolvedGoalOut(**stops[-1].to_dict()),
+                    avoided=avoided_for_llc(sg, [start, *stops], route), **summary)
