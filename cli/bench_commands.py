@@ -44,6 +44,23 @@ def bench_localization(maps: MapsOption = None, quick: QuickOption = False,
         fail(str(err))
 
 
+@bench_app.command("mission")
+def bench_mission(maps: MapsOption = None, quick: QuickOption = False,
+                  as_json: JsonOption = False,
+                  navigator: str = typer.Option("planner", help="Local navigator: planner."),
+                  seed: int = typer.Option(0, help="Seed of the sensor noise.")) -> None:
+    """The delivery benchmark: 13 named goals of the default site as one mission."""
+    from app.mission_setup import MissionSetupError
+    from bench.mission import run_mission_bench
+    from policies.checkpoints import CheckpointError
+    from sim.site import SiteError
+
+    try:
+        emit(run_mission_bench(maps, navigator, quick, seed), as_json)
+    except (SiteError, MissionSetupError, CheckpointError, ValueError) as err:
+        fail(str(err))
+
+
 @bench_app.command("llc")
 def bench_llc(quick: QuickOption = False, as_json: JsonOption = False,
               controller: str = typer.Option("llc", help="llc (student) or llc-teacher."),

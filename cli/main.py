@@ -10,6 +10,7 @@ from cli import (
     bench_commands,
     drive_command,
     graph_commands,
+    mission_command,
     perception_commands,
     serve_command,
     site_commands,
@@ -23,6 +24,7 @@ site_commands.register(app)
 drive_command.register(app)
 perception_commands.register(app)
 graph_commands.register(app)
+mission_command.register(app)
 serve_command.register(app)
 app.add_typer(bench_commands.bench_app, name="bench")
 app.add_typer(train_commands.train_app, name="train")

@@ -16,6 +16,7 @@ from sim.site import PedestrianRoute
 
 PERSON_RADIUS = 0.3
 PERSON_HEIGHT = 1.7
+GIVE_WAY_DISTANCE = 1.5  # m between a person's and the robot's centres
 STEP_UP = 1.5  # m: how far above their last footing a person can step onto
 _WORLD_ONLY = np.array([1, 0, 0, 0, 0, 0], dtype=np.uint8)
 
@@ -31,6 +32,7 @@ class Pedestrians:
         self.routes = routes
         self._paths = [self._polyline(r) for r in routes]
         self._mocap_ids: list[int] = []
+        self.waited = np.zeros(len(routes))  # s each person has waited for the robot
 
     @staticmethod
     def _polyline(route: PedestrianRoute) -> tuple[np.ndarray, np.ndarray]:
@@ -56,14 +58,23 @@ class Pedestrians:
                            for i in range(len(self.routes))]
 
     def positions(self, t: float) -> np.ndarray:
-        """(num_people, 2) map-frame positions at time t."""
+        """(num_people, 2) map-frame positions at time t (each person's walk is delayed by the
+        time they have waited for the robot so far)."""
         out = np.zeros((len(self.routes), 2))
         for i, (route, (pts, s)) in enumerate(zip(self.routes, self._paths, strict=True)):
-            d = (route.speed * t) % s[-1]
+            d = (route.speed * max(t - self.waited[i], 0.0)) % s[-1]
             k = min(int(np.searchsorted(s, d, side="right")) - 1, len(pts) - 2)
             a = (d - s[k]) / max(s[k + 1] - s[k], 1e-9)
             out[i] = pts[k] + a * (pts[k + 1] - pts[k])
         return out
+
+    def give_way(self, robot_xy: np.ndarray, t: float, dt: float) -> None:
+        """People about to step closer than `GIVE_WAY_DISTANCE` to the robot wait instead, as
+        people on a sidewalk do (they never walk into it)."""
+        now, nxt = self.positions(t), self.positions(t + dt)
+        here = np.hypot(*(now - robot_xy).T)
+        there = np.hypot(*(nxt - robot_xy).T)
+        self.waited += np.where((there < GIVE_WAY_DISTANCE) & (there < here), dt, 0.0)
 
     def update(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Move every person to where their route puts them at data.time, on the ground.

@@ -90,7 +90,7 @@ class RotatingLidar:
         """
         now = data.time if time is None else time
         scan = None
-        if now >= self.sweep_start + self.period:
+        if now >= self.sweep_start + self.period - 1e-9:  # float time of k physics steps
             self._fire_until(model, data, self.spec.azimuth_steps)
             scan = self._finish()
             self.reset(self.sweep_start + self.period)

@@ -5,8 +5,11 @@
 loop, the pedestrians walking and the LiDARs sweeping.
 """
 
+import time
 import warnings
+from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
 
 import mujoco
@@ -76,8 +79,26 @@ def configure_physics(spec: mujoco.MjSpec) -> None:
     spec.option.ls_iterations = SOLVER_LS_ITERATIONS
 
 
-def build_spec(site: Site, with_people: bool = True) -> mujoco.MjSpec:
-    """Site twin + robot (at the origin; `World.reset` places it) + pedestrians."""
+ROADBLOCK_PARKING_Z = -50.0  # m: where roadblocks wait, out of every sensor's reach
+
+
+@dataclass(frozen=True)
+class Roadblock:
+    """A box that can be put in the robot's way at run time (a construction fence, a parked
+    van): a mocap body parked far below the site until `World.place_roadblock`."""
+
+    length: float = 6.0
+    width: float = 0.3
+    height: float = 1.2
+
+    @staticmethod
+    def body_name(index: int) -> str:
+        return f"roadblock_{index}"
+
+
+def build_spec(site: Site, with_people: bool = True,
+               roadblocks: tuple[Roadblock, ...] = ()) -> mujoco.MjSpec:
+    """Site twin + robot (at the origin; `World.reset` places it) + pedestrians + roadblocks."""
     spec = load_world_spec(site.world_path)
     configure_physics(spec)
     robot = mujoco.MjSpec.from_file(robot_xml_path())
@@ -87,13 +108,20 @@ def build_spec(site: Site, with_people: bool = True) -> mujoco.MjSpec:
         spec.worldbody.add_frame().attach_body(robot.body(rc.BASE_BODY), "", "")
     if with_people:
         Pedestrians(site.pedestrians).add_to_spec(spec)
+    for i, block in enumerate(roadblocks):
+        body = spec.worldbody.add_body(name=Roadblock.body_name(i), mocap=True,
+                                       pos=[0.0, 0.0, ROADBLOCK_PARKING_Z])
+        body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, group=rc.GROUP_WORLD,
+                      size=[block.length / 2, block.width / 2, block.height / 2],
+                      rgba=[0.9, 0.45, 0.1, 1.0])
     return spec
 
 
-def build_model(site: Site, with_people: bool = True) -> mujoco.MjModel:
+def build_model(site: Site, with_people: bool = True,
+                roadblocks: tuple[Roadblock, ...] = ()) -> mujoco.MjModel:
     try:
         with quiet_attach():
-            return build_spec(site, with_people).compile()
+            return build_spec(site, with_people, roadblocks).compile()
     except SiteError:
         raise
     except Exception as err:
@@ -130,9 +158,12 @@ class World:
 
     def __init__(self, site: Site, actuator_params: ActuatorParams | None = None,
                  lidars: tuple[LidarSpec, ...] = (VLP16, FRONT_DOME, REAR_DOME),
-                 with_people: bool = True, seed: int = 0):
+                 with_people: bool = True, seed: int = 0, parallel_lidars: bool = False,
+                 roadblocks: tuple[Roadblock, ...] = (), people_give_way: bool = False):
         self.site = site
-        self.model = build_model(site, with_people)
+        self.people_give_way = people_give_way
+        self.roadblocks = roadblocks
+        self.model = build_model(site, with_people, roadblocks)
         self.data = mujoco.MjData(self.model)
         self.index = RobotIndex.from_model(self.model)
         self.actuators = ActuatorModel(1, actuator_params)
@@ -141,6 +172,9 @@ class World:
         self.lidars = {s.name: RotatingLidar(s, self.model, seed + i)
                        for i, s in enumerate(lidars)}
         self.scans: dict[str, LidarScan] = {}  # the latest complete sweep of each LiDAR
+        self.lidar_seconds = 0.0  # wall-clock spent casting LiDAR rays (profiling)
+        self._pool = ThreadPoolExecutor(1, thread_name_prefix="lidar") if parallel_lidars \
+            else None
         self.reset()
 
     def reset(self, x: float | None = None, y: float | None = None,
@@ -169,7 +203,10 @@ class World:
         """Advance `nstep` physics steps; returns the LiDAR sweeps completed meanwhile."""
         model, data, idx = self.model, self.data, self.index
         done = []
+        a = idx.base_qpos_adr
         for _ in range(nstep):
+            if self.people_give_way:
+                self.pedestrians.give_way(data.qpos[a:a + 2], data.time, rc.PHYSICS_DT)
             self.pedestrians.update(model, data)
             q = data.qpos[idx.qpos_adr][None]
             qd = data.qvel[idx.dof_adr][None]
@@ -180,12 +217,42 @@ class World:
             self._physics_steps += 1
             if self._physics_steps % LIDAR_STEP_DIVIDER:
                 continue
-            for lidar in self.lidars.values():
-                scan = lidar.update(model, data, kinematics_time)
-                if scan is not None:
-                    self.scans[scan.sensor] = scan
-                    done.append(scan)
+            done += self._fire_lidars(kinematics_time)
         return done
+
+    def complete_sweeps(self) -> list[LidarScan]:
+        """Fire the LiDAR columns due by now, from the poses of now: a sweep that ends at this
+        instant completes here, not at the next step (the loop then pairs each sweep with the
+        odometry of the same interval)."""
+        mujoco.mj_kinematics(self.model, self.data)
+        return self._fire_lidars(self.data.time)
+
+    def _fire_lidars(self, kinematics_time: float) -> list[LidarScan]:
+        """Each LiDAR fires its due columns; with a pool, all but the first on its thread
+        (ray casting releases the GIL, and the LiDARs only read the model and data)."""
+        tic = time.perf_counter()
+        lidars = list(self.lidars.values())
+
+        def fire(some: list[RotatingLidar]) -> list[LidarScan | None]:
+            return [lidar.update(self.model, self.data, kinematics_time) for lidar in some]
+
+        if self._pool is not None and len(lidars) > 1:
+            others = self._pool.submit(fire, lidars[1:])
+            scans = fire(lidars[:1]) + others.result()
+        else:
+            scans = fire(lidars)
+        done = [scan for scan in scans if scan is not None]
+        for scan in done:
+            self.scans[scan.sensor] = scan
+        self.lidar_seconds += time.perf_counter() - tic
+        return done
+
+    def place_roadblock(self, index: int, x: float, y: float, yaw: float) -> None:
+        """Stand roadblock `index` on the ground at (x, y), its length along `yaw`."""
+        mocap = self.model.body_mocapid[self.model.body(Roadblock.body_name(index)).id]
+        z = ground_height(self.model, self.data, x, y)
+        self.data.mocap_pos[mocap] = (x, y, z + self.roadblocks[index].height / 2)
+        self.data.mocap_quat[mocap] = (np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2))
 
     @property
     def base_position(self) -> np.ndarray:

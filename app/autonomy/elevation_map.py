@@ -65,6 +65,15 @@ class ElevationMap:
         self.update_ms = 0.0
         self._deskew = Preprocessor(cfg.max_range, 0.0, True, 1)
 
+    def snapshot(self) -> "ElevationMap":
+        """A copy of the layers that later updates leave untouched (for readers in another
+        thread than the one that updates)."""
+        copy = object.__new__(ElevationMap)
+        copy.config, copy.size, copy.center = self.config, self.size, self.center.copy()
+        copy.height, copy.variance = self.height.copy(), self.variance.copy()
+        copy.stamp, copy.last_stamp, copy.update_ms = self.stamp.copy(), self.last_stamp, 0.0
+        return copy
+
     @property
     def origin(self) -> np.ndarray:
         """Map-frame (x, y) of the corner of cell (0, 0)."""

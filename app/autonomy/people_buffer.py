@@ -35,6 +35,11 @@ class PeopleBuffer:
         self.config = config or PeopleBufferConfig()
         self.tracks: list[Track] = []
 
+    def snapshot(self) -> "PeopleBuffer":
+        copy = PeopleBuffer(self.config)
+        copy.tracks = [Track(t.xy.copy(), t.last_seen) for t in self.tracks]
+        return copy
+
     def update(self, detections_xy: np.ndarray, stamp: float) -> None:
         """Map-frame (k, 2 or 3) person positions seen at `stamp`."""
         cfg = self.config
