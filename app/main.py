@@ -39,6 +39,8 @@ def create_app(settings: Settings | None = None, services: Services | None = Non
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         owned = services is None
         app.state.services = services or Services.create(settings or Settings())
+        if owned:
+            app.state.services.start()
         try:
             yield
         finally:

@@ -7,10 +7,18 @@ through the state machine; this module only creates, extends and cancels them.
 import math
 
 from app.mission_states import MissionState
-from app.planning import GoalError, plan, resolve_goal, route_summary, start_goal
+from app.mission_worker import MissionWorker
+from app.planning import (
+    GoalError,
+    avoided_for_llc,
+    plan,
+    resolve_goal,
+    route_summary,
+    start_goal,
+)
 from app.settings import Settings
 from app.site_graphs import SiteGraphs
-from app.store import Mission, Store
+from app.store import InvalidTransition, Mission, Store
 
 
 class MissionNotFound(LookupError):
@@ -18,15 +26,21 @@ class MissionNotFound(LookupError):
 
 
 class MissionService:
-    def __init__(self, store: Store, graphs: SiteGraphs, settings: Settings):
+    def __init__(self, store: Store, graphs: SiteGraphs, settings: Settings,
+                 worker: MissionWorker | None = None):
         self.store = store
         self.graphs = graphs
         self.settings = settings
+        self.worker = worker
+        """Runs the queued missions (None: they stay queued, e.g. a service that only plans)."""
 
     def create(self, site: str, goals: list[dict]) -> Mission:
         """Resolve and plan the goals (raises GoalError), then store the mission as queued."""
         resolved, route_plan = self._plan(site, goals)
-        return self.store.create_mission(site, resolved, route_plan)
+        mission = self.store.create_mission(site, resolved, route_plan)
+        if self.worker is not None:
+            self.worker.notify()
+        return mission
 
     def add_goals(self, mission_id: int, goals: list[dict]) -> Mission:
         """Append goals to a queued mission (raises InvalidTransition once it has started)."""
@@ -39,7 +53,22 @@ class MissionService:
 
     def cancel(self, mission_id: int) -> Mission:
         self.get(mission_id)
+        if self.worker is not None:
+            return self.worker.cancel(mission_id)
         return self.store.set_state(mission_id, MissionState.CANCELLED, "cancelled by user")
+
+    def pause(self, mission_id: int) -> Mission:
+        """Stop the robot where it is (raises InvalidTransition unless running)."""
+        self.get(mission_id)
+        if self.worker is None:
+            raise InvalidTransition("this service runs no missions: nothing to pause")
+        return self.worker.pause(mission_id)
+
+    def resume(self, mission_id: int) -> Mission:
+        self.get(mission_id)
+        if self.worker is None:
+            raise InvalidTransition("this service runs no missions: nothing to resume")
+        return self.worker.resume(mission_id)
 
     def get(self, mission_id: int) -> Mission:
         mission = self.store.get_mission(mission_id)
@@ -53,5 +82,6 @@ class MissionService:
         start = resolve_goal(sg, start_goal(sg), math.inf)
         route = plan(sg, [start, *stops])
         summary = route_summary(route, self.settings.nominal_speed_mps)
-        summary.update(start_node=start.node, graph_version=sg.version)
+        summary.update(start_node=start.node, graph_version=sg.version,
+                       avoided=avoided_for_llc(sg, [start, *stops], route))
         return [s.to_dict() for s in stops], summary

@@ -44,6 +44,13 @@ class Settings(BaseSettings):
     nominal_speed_mps: float = Field(1.5, gt=0)
     """Full speed for ETAs; each edge is taken at its speed-limit fraction of it."""
     graph_versions_kept: int = Field(50, ge=2)
+    run_missions: bool = True
+    """Run queued missions on the simulated robot (False: plan and store them only)."""
+    realtime_missions: bool = True
+    """Run them in real time (the live view); False: as fast as the machine allows."""
+    respect_llc_limits: bool = True
+    """Close graph edges beyond what the committed LLC measurably handles (stairs, steps,
+    slopes in their metadata) for routing and missions."""
 
     @property
     def db_url(self) -> str:

@@ -198,6 +198,21 @@ class Store:
             rows = s.scalars(query.order_by(MissionRow.id.desc()).limit(limit).offset(offset))
             return [_mission(r) for r in rows], int(total or 0)
 
+    def oldest_queued(self) -> Mission | None:
+        """The mission that has waited longest for the robot."""
+        with self._session() as s:
+            row = s.scalars(select(MissionRow).where(
+                MissionRow.state == MissionState.QUEUED.value).order_by(MissionRow.id)
+                .limit(1)).first()
+            return _mission(row) if row is not None else None
+
+    def update_summary(self, mission_id: int, summary: dict) -> None:
+        """Replace a mission's summary (progress while it runs, statistics after) whatever
+        its state."""
+        with self._session.begin() as s:
+            row = self._row(s, mission_id)
+            row.summary, row.updated_at = summary, _now()
+
     def update_goals(self, mission_id: int, goals: list, plan: dict) -> Mission:
         """Replace the goals of a mission that has not started yet."""
         with self._session.begin() as s:

@@ -49,6 +49,7 @@ def serve(
         services.close()
         fail(str(err))
     services.viewer_port = view.server.get_port()
+    services.start()
     log.info("3D view on http://%s:%s/  -  service on http://%s:%s/ (API docs at /docs)",
              settings.host, services.viewer_port, settings.host, settings.port)
     try:

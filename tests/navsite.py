@@ -109,9 +109,11 @@ def write_site(maps_dir: Path, name: str = "test", graph: dict | None = None,
 
 def service_settings(tmp_path: Path, **overrides):
     """Settings for a service on a tmp maps folder holding site "test" (the square graph) and
-    site "bare" (no graph file yet), with its store in tmp_path/data."""
+    site "bare" (no graph file yet), with its store in tmp_path/data. Missions stay queued
+    unless `run_missions=True` is given (the tests of the worker)."""
     from app.settings import Settings
 
+    overrides.setdefault("run_missions", False)
     maps = tmp_path / "maps"
     if not (maps / "test").is_dir():
         write_site(maps, "test", square_graph_doc())

@@ -147,7 +147,8 @@ def test_view_builds_on_the_default_site(tmp_path):
     repo_maps = Path(__file__).resolve().parents[2] / "maps"
     if not (repo_maps / "default" / "graph.geojson").is_file():
         pytest.skip("the default site is not generated yet")
-    services = Services.create(Settings(maps=repo_maps, data_dir=tmp_path, _env_file=None))
+    services = Services.create(Settings(maps=repo_maps, data_dir=tmp_path, run_missions=False,
+                                         _env_file=None))
     view = DashboardView(services, "default", port=free_port(), environment_map=False)
     try:
         graph = services.graphs.get("default").graph

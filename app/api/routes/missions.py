@@ -61,6 +61,19 @@ def cancel_mission(missions: MissionsDep, mission_id: MissionId) -> MissionOut:
     return MissionOut.of(missions.cancel(mission_id))
 
 
+@router.post("/{mission_id}/pause", response_model=MissionOut, responses=NO_MISSION | answer(
+    409, "The mission is not running.") | INVALID)
+def pause_mission(missions: MissionsDep, mission_id: MissionId) -> MissionOut:
+    """Stop the robot where it stands; the mission waits for `resume`."""
+    return MissionOut.of(missions.pause(mission_id))
+
+
+@router.post("/{mission_id}/resume", response_model=MissionOut, responses=NO_MISSION | answer(
+    409, "The mission is not paused.") | INVALID)
+def resume_mission(missions: MissionsDep, mission_id: MissionId) -> MissionOut:
+    return MissionOut.of(missions.resume(mission_id))
+
+
 @router.get("/{mission_id}/events", response_model=list[EventOut],
             responses=NO_MISSION | INVALID)
 def mission_events(missions: MissionsDep, store: StoreDep, mission_id: MissionId,
