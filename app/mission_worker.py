@@ -22,7 +22,8 @@ from app.autonomy.mission_runner import (
     RunnerConfig,
     TickFrame,
 )
-from app.autonomy.telemetry import COLUMNS
+from app.autonomy.telemetry import COLUMNS, INDEX
+from app.mission_records import record_statistics
 from app.mission_setup import DEFAULT_NAVIGATOR, MissionSetup
 from app.mission_states import FINAL, MissionState
 from app.site_graphs import SiteGraphs
@@ -41,6 +42,7 @@ class StoreRecorder:
         self.rows: list[np.ndarray] = []
         self.last_flush = 0.0
         self.progress: dict = {}
+        self.leg, self.leg_length = -1, 0.0
 
     def tick(self, frame: TickFrame) -> None:
         self.rows.append(frame.row.copy())
@@ -49,9 +51,19 @@ class StoreRecorder:
             self.progress = {"current_edge": p.current_edge, "next_node": p.next_node,
                              "distance_remaining_m": round(p.distance_remaining_m, 1),
                              "eta_s": round(p.eta_s, 1), "t": round(frame.t, 1),
-                             "navigator": frame.navigator}
+                             "navigator": frame.navigator, **self._leg_progress(frame)}
         if frame.t - self.last_flush >= self.flush_s:
             self.flush(frame.t)
+
+    def _leg_progress(self, frame: TickFrame) -> dict:
+        """The goal the robot heads for and the share of its leg done (by distance: a leg is as
+        long as the most that remained of it, so a re-plan that lengthens it sets it back)."""
+        goal = int(frame.row[INDEX["goal_index"]])
+        remaining = frame.progress.distance_remaining_m
+        if goal != self.leg or remaining > self.leg_length:
+            self.leg, self.leg_length = goal, remaining
+        done = 1.0 - remaining / self.leg_length if self.leg_length > 0 else 1.0
+        return {"goal_index": goal, "leg_fraction": round(min(max(done, 0.0), 1.0), 3)}
 
     def flush(self, t: float) -> None:
         if self.rows:
@@ -165,7 +177,11 @@ class MissionWorker:
             return
         if current.state in FINAL:  # cancelled through the API meanwhile: keep the summary
             self.store.update_summary(mission_id, summary)
-            return
-        if current.state == S.PAUSED and state != S.CANCELLED:
-            self.store.set_state(mission_id, S.RUNNING, "resumed to finish")
-        self.store.set_state(mission_id, state, reason, summary)
+        else:
+            if current.state == S.PAUSED and state != S.CANCELLED:
+                self.store.set_state(mission_id, S.RUNNING, "resumed to finish")
+            self.store.set_state(mission_id, state, reason, summary)
+        try:  # the statistics as the paper computes them, kept with the mission
+            record_statistics(self.store, mission_id)
+        except Exception:
+            log.exception("mission %d: statistics not kept (computed on request)", mission_id)

@@ -1,12 +1,16 @@
-"""The mission store: missions, their events and telemetry, and graph versions, in SQLAlchemy.
+"""The mission store: missions, their events, telemetry and statistics, and graph versions, in
+SQLAlchemy.
 
 SQLite file by default (any SQLAlchemy URL works). Telemetry is kept as compact chunks: each
 chunk is a float32 array (rows x columns, the first column is time) compressed with zlib, so a
-30-minute mission at 50 Hz with twenty channels takes a few megabytes. Graph versions keep the
-whole file text, compressed, with its SHA-256.
+30-minute mission at 50 Hz with twenty channels takes a few megabytes. A mission's statistics
+are one row of their own (the headline figures as JSON, the whole as compressed JSON), so that
+listing missions never reads heat maps and series. Graph versions keep the whole file text,
+compressed, with its SHA-256.
 """
 
 import hashlib
+import json
 import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -80,6 +84,14 @@ class TelemetryChunkRow(Base):
     columns: Mapped[list] = mapped_column(JSON)
     data: Mapped[bytes] = mapped_column(LargeBinary)
     __table_args__ = (UniqueConstraint("mission_id", "seq"),)
+
+
+class StatisticsRow(Base):
+    __tablename__ = "mission_statistics"
+    mission_id: Mapped[int] = mapped_column(ForeignKey("missions.id"), primary_key=True)
+    updated_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=_now)
+    headline: Mapped[dict] = mapped_column(JSON, default=dict)
+    data: Mapped[bytes] = mapped_column(LargeBinary)
 
 
 class GraphVersionRow(Base):
@@ -312,6 +324,33 @@ class Store:
         arrays = [np.frombuffer(zlib.decompress(c.data), dtype=np.float32).reshape(
             c.rows, len(columns)) for c in chunks]
         return columns, np.concatenate(arrays)
+
+    # --- statistics -----------------------------------------------------------------------------
+
+    def set_statistics(self, mission_id: int, statistics: dict, headline: dict) -> None:
+        """Keep a mission's statistics (replacing any kept before); `headline` is the part
+        `statistics_headlines` hands out."""
+        data = zlib.compress(json.dumps(statistics, allow_nan=False).encode(), 6)
+        with self._session.begin() as s:
+            self._row(s, mission_id)
+            row = s.get(StatisticsRow, mission_id)
+            if row is None:
+                s.add(StatisticsRow(mission_id=mission_id, headline=headline, data=data))
+            else:
+                row.headline, row.data, row.updated_at = headline, data, _now()
+
+    def statistics(self, mission_id: int) -> dict | None:
+        """The statistics kept with a mission, or None."""
+        with self._session() as s:
+            row = s.get(StatisticsRow, mission_id)
+            return json.loads(zlib.decompress(row.data)) if row is not None else None
+
+    def statistics_headlines(self, mission_ids: Sequence[int]) -> dict[int, dict]:
+        """The headline figures of those of the missions that have statistics kept."""
+        with self._session() as s:
+            rows = s.scalars(select(StatisticsRow).where(
+                StatisticsRow.mission_id.in_(list(mission_ids))))
+            return {r.mission_id: dict(r.headline) for r in rows}
 
     # --- graph versions -------------------------------------------------------------------------
 

@@ -1,13 +1,15 @@
 """Missions: an ordered list of goals, stored as queued until the runner executes them."""
 
+import io
 import math
 from typing import Annotated
 
-from fastapi import APIRouter, HTTPException, Query, status
+from fastapi import APIRouter, HTTPException, Query, Response, status
 
 from app.api.responses import GOALS, INVALID, NO_MISSION, answer
 from app.deps import GraphsDep, MissionId, MissionsDep, StoreDep
-from app.mission_states import MissionState
+from app.mission_records import mission_mcap, statistics_of
+from app.mission_states import ACTIVE, MissionState
 from app.schemas import (
     SITE_NAME,
     EventOut,
@@ -17,6 +19,7 @@ from app.schemas import (
     MissionsOut,
     TelemetryOut,
 )
+from app.statistics_schemas import MissionStatisticsOut
 
 router = APIRouter(prefix="/missions", tags=["missions"])
 
@@ -94,3 +97,35 @@ def mission_telemetry(missions: MissionsDep, store: StoreDep, mission_id: Missio
     step = max(1, -(-len(rows) // max_rows))
     thinned = [[v if math.isfinite(v) else None for v in row] for row in rows[::step].tolist()]
     return TelemetryOut(columns=columns, rows=thinned, count=len(rows))
+
+
+@router.get("/{mission_id}/statistics", response_model=MissionStatisticsOut,
+            responses=NO_MISSION | INVALID)
+def mission_statistics(missions: MissionsDep, store: StoreDep,
+                       mission_id: MissionId) -> MissionStatisticsOut:
+    """Statistics as the paper computes them: speed, COT, tracking error, sum of tau^2, heat
+    map, gait, localization error, events. Those kept when the mission ended, else computed
+    from the telemetry stored so far (`partial` while it runs)."""
+    mission = missions.get(mission_id)
+    found = statistics_of(store, mission)
+    return MissionStatisticsOut(mission_id=mission.id, state=mission.state, stored=found.stored,
+                                partial=mission.state in ACTIVE | {MissionState.QUEUED},
+                                **found.data)
+
+
+MCAP_ANSWER = {200: {"description": "The recording as an MCAP file (Foxglove schemas, JSON "
+                                    "messages).",
+                     "content": {"application/octet-stream": {
+                         "schema": {"type": "string", "format": "binary"}}}}}
+
+
+@router.get("/{mission_id}/mcap", response_class=Response,
+            responses=MCAP_ANSWER | NO_MISSION | INVALID)
+def mission_mcap_file(missions: MissionsDep, store: StoreDep, mission_id: MissionId) -> Response:
+    """The recorded telemetry (poses, commands, joint states, robot state), events and
+    statistics as MCAP, to replay in Foxglove; no LiDAR scans (they are not recorded)."""
+    mission = missions.get(mission_id)
+    out = io.BytesIO()
+    mission_mcap(store, mission, out)
+    return Response(out.getvalue(), media_type="application/octet-stream", headers={
+        "Content-Disposition": f'attachment; filename="mission-{mission.id}.mcap"'})
