@@ -4,7 +4,7 @@ import json
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field
 
 from app.autonomy.graph import MAX_COORDINATE, MAX_COST, MAX_ID, MAX_NAME, SPEED_LIMITS
 from app.mission_states import MissionState
@@ -12,7 +12,12 @@ from app.store import Event, GraphVersion, Mission
 
 SITE_NAME = r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$"
 Coordinate = Annotated[float, Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]
-NodeId = Annotated[int, Field(ge=0, le=MAX_ID)]
+def _integral(value: Any) -> Any:
+    """JSON has one number type: 2.0 is the integer 2 (and JSON Schema agrees); 2.5 is not."""
+    return int(value) if type(value) is float and value.is_integer() else value
+
+
+NodeId = Annotated[int, BeforeValidator(_integral), Field(ge=0, le=MAX_ID)]
 Cost = Annotated[float, Field(ge=0, le=MAX_COST)]
 SpeedLimit = Annotated[float, Field(ge=SPEED_LIMITS[0], le=SPEED_LIMITS[1],
                                     description="Fraction of full speed.")]

@@ -445,7 +445,10 @@ def _no_constant(name: str) -> float:
 
 
 def _is_int(value: object) -> bool:
-    """A usable id: a JSON integer (not bool, which is an int too) in [0, MAX_ID]."""
+    """A usable id: a JSON integer in [0, MAX_ID] (not bool, which is an int too); written as
+    2.0 too, as some GIS tools write numbers (Nav2's reader takes those)."""
+    if type(value) is float and value.is_integer():
+        value = int(value)
     return type(value) is int and 0 <= value <= MAX_ID
 
 
@@ -469,7 +472,7 @@ def _read_feature(feature: object, index: int, problems: list) -> Node | Edge | 
     if kind is not None and kind not in NODE_GEOMETRIES + EDGE_GEOMETRIES:
         problems.append(_warning("ignored-geometry",  # Nav2 skips these: no id needed
                                  f"geometry {kind!r} is neither a node nor an edge; kept as is",
-                                 fid if _is_int(fid) else None, index))
+                                 int(fid) if _is_int(fid) else None, index))
         return None
     if fid is None:
         problems.append(_error("missing-id", 'feature has no "properties.id"', None, index))
@@ -478,6 +481,7 @@ def _read_feature(feature: object, index: int, problems: list) -> Node | Edge | 
         problems.append(_error("invalid-id", f"id must be an integer in [0, {MAX_ID}], got "
                                f"{fid!r}", None, index))
         return None
+    fid = int(fid)
     if "metadata" in props and not isinstance(props["metadata"], dict):
         problems.append(_warning("metadata-not-object", "metadata is not an object: no name, "
                                  "speed limit or penalty is read from it (kept as is)",
@@ -571,7 +575,7 @@ def _read_edge(props: dict, fid: int, index: int, feature: dict,
                                    f"[0, {MAX_COST:g}], got {penalty!r}", fid, index))
     if not all(_is_int(v) for v in ends):
         return None
-    return Edge(fid, ends[0], ends[1], feature)
+    return Edge(fid, int(ends[0]), int(ends[1]), feature)
 
 
 def _check_edges(nodes: dict[int, Node], edges: list[Edge], features: list,

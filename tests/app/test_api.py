@@ -482,3 +482,13 @@ def test_docs_pages_use_the_service_assets_only(client, page):
     assert urls and all(u.startswith("/") for u in urls), urls
     for url in urls:
         assert client.get(url).status_code == 200, url
+
+
+def test_ids_may_be_written_as_integral_numbers(client):
+    """JSON has one number type: a node id of 3.0 is node 3 (JSON Schema agrees); 3.5 is no id."""
+    made = client.post("/api/missions", json={"site": "test", "goals": [{"node": 3.0}]})
+    assert made.status_code == 201 and made.json()["goals"][0]["node"] == 3
+    assert client.post("/api/missions", json={"site": "test", "goals": [{"node": 3.5}]}
+                       ).status_code == 422
+    assert client.post("/api/missions", json={"site": "test", "goals": [{"node": True}]}
+                       ).status_code == 422

@@ -305,3 +305,16 @@ def test_node_labels_read_well():
     assert graph.nodes[4].label == "node 4" and graph.nodes[4].goal_name == "node 4"
     assert graph.nodes[4].name is None
     assert graph.nodes[1].label == "node 1" and graph.nodes[1].goal_name is None
+
+
+def test_ids_written_as_integral_floats_load():
+    """Some GIS tools write every number as a float; Nav2's reader takes 2.0 as the id 2."""
+    doc = square_graph_doc()
+    doc["features"][1]["properties"]["id"] = 2.0
+    doc["features"][5]["properties"]["startid"] = 1.0  # edge 100: 1 -> 2
+    graph, problems = read_graph(json.dumps(doc))
+    assert not [p for p in problems if p.severity == "error"]
+    assert 2 in graph.nodes and type(next(iter(graph.edges_with_id(100))).start) is int
+    assert json.loads(dumps_graph(graph)) == doc  # kept as written
+    doc["features"][1]["properties"]["id"] = 2.5
+    assert ("error", "invalid-id", None) in codes(validate_text(json.dumps(doc)))
