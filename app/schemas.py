@@ -17,7 +17,7 @@ def _integral(value: Any) -> Any:
     return int(value) if type(value) is float and value.is_integer() else value
 
 
-NodeId = Annotated[int, BeforeValidator(_integral), Field(ge=0, le=MAX_ID)]
+NodeId = Annotated[int, Field(ge=0, le=MAX_ID), BeforeValidator(_integral)]
 Cost = Annotated[float, Field(ge=0, le=MAX_COST)]
 SpeedLimit = Annotated[float, Field(ge=SPEED_LIMITS[0], le=SPEED_LIMITS[1],
                                     description="Fraction of full speed.")]

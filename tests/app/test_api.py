@@ -492,3 +492,5 @@ def test_ids_may_be_written_as_integral_numbers(client):
                        ).status_code == 422
     assert client.post("/api/missions", json={"site": "test", "goals": [{"node": True}]}
                        ).status_code == 422
+    node = client.app.openapi()["components"]["schemas"]["NodeGoal"]["properties"]["node"]
+    assert (node["type"], node["minimum"], node["maximum"]) == ("integer", 0, 2**53 - 1)
