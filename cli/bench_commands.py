@@ -61,6 +61,20 @@ def bench_mission(maps: MapsOption = None, quick: QuickOption = False,
         fail(str(err))
 
 
+@bench_app.command("api")
+def bench_api(maps: MapsOption = None, as_json: JsonOption = False,
+              seconds: float = typer.Option(30.0, min=1.0, help="How long to poll."),
+              port: int = typer.Option(8765, help="Port the service under test listens on.")
+              ) -> None:
+    """REST latency (p50, p95, max) while the service runs a mission in real time."""
+    from bench.service import run_api_bench
+
+    try:
+        emit(run_api_bench(maps, seconds, port), as_json)
+    except (TimeoutError, OSError) as err:
+        fail(str(err))
+
+
 @bench_app.command("llc")
 def bench_llc(quick: QuickOption = False, as_json: JsonOption = False,
               controller: str = typer.Option("llc", help="llc (student) or llc-teacher."),

@@ -247,6 +247,12 @@ class World:
         self.lidar_seconds += time.perf_counter() - tic
         return done
 
+    def close(self) -> None:
+        """End the LiDAR thread (a World that is stepped no more)."""
+        if self._pool is not None:
+            self._pool.shutdown(wait=True)
+            self._pool = None
+
     def place_roadblock(self, index: int, x: float, y: float, yaw: float) -> None:
         """Stand roadblock `index` on the ground at (x, y), its length along `yaw`."""
         mocap = self.model.body_mocapid[self.model.body(Roadblock.body_name(index)).id]

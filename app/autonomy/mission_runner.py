@@ -199,7 +199,6 @@ class MissionRunner:
         self.site, self.goals, self.navigator = site, list(goals), navigator
         self.prescan, self.publishers = prescan, publishers
         self.control = control or MissionControl()
-        self.localizer_factory = localizer_factory
         self.graph = graph
         self.router = Router(graph)  # this mission's own: closures stay with it
         self.closed = dict(closed_edges or {})
@@ -248,6 +247,7 @@ class MissionRunner:
             state, reason = "failed", str(failure)
         finally:
             self.perception.close()
+            self.world.close()
         wall = time.perf_counter() - start_wall
         self._event("end", f"mission {state}: {reason}")
         result = MissionResult(
