@@ -19,7 +19,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from app.api.docs import install_docs
 from app.api.main import api_router
 from app.api.openapi import install_openapi
-from app.api.routes import home
+from app.api.routes import home, review
 from app.autonomy.graph import GraphError
 from app.limits import BodySizeLimit, FiniteJson
 from app.missions import MissionNotFound
@@ -56,6 +56,7 @@ def create_app(settings: Settings | None = None, services: Services | None = Non
     app.add_middleware(BodySizeLimit, max_bytes=known.max_body_bytes)  # outermost: runs first
     app.include_router(api_router)
     app.include_router(home.router)
+    app.include_router(review.router)
     _add_error_handlers(app)
     install_openapi(app, known.requires_token, known.max_body_bytes)
     return app

@@ -79,3 +79,36 @@ def store_finished_mission(store, site: str = "test", state: str = "succeeded") 
     if state != "running":
         store.set_state(mission.id, MissionState(state), "all 1 goals reached")
     return mission.id
+
+
+def drive_rows(points, speed: float = 1.2, seed: int = 0) -> np.ndarray:
+    """Synthetic telemetry of a drive along `points` (map metres) at about `speed`: noisy speed,
+    a localization error of a few cm, a stepping wheel now and then (for pages and files, not
+    for hand-checked figures)."""
+    rng = np.random.default_rng(seed)
+    pts = np.asarray(points, dtype=float)
+    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    along = np.concatenate([[0.0], np.cumsum(seg)])
+    tele, s, t = Telemetry(), 0.0, 0.0
+    while s < along[-1]:
+        k = min(int(np.searchsorted(along, s, side="right")) - 1, len(seg) - 1)
+        u = (s - along[k]) / seg[k]
+        x, y = pts[k] + u * (pts[k + 1] - pts[k])
+        yaw = math.atan2(*(pts[k + 1] - pts[k])[::-1])
+        v = max(0.0, speed * (1 + 0.15 * math.sin(t / 3)) + rng.normal(0, 0.05))
+        contacts = np.ones(4)
+        if rng.random() < 0.05:
+            contacts[rng.integers(4)] = 0.0
+        err = rng.normal(0, 0.03, 3)
+        tele.append({"t": t, "true_x": x, "true_y": y, "true_z": 0.55, "true_yaw": yaw,
+                     "est_x": x + err[0], "est_y": y + err[1], "est_z": 0.55 + err[2],
+                     "est_yaw": yaw + rng.normal(0, 0.01), "loc_status": 0, "loc_std_m": 0.03,
+                     "loc_fitness": 0.9, "true_vx": v, "true_vy": rng.normal(0, 0.03),
+                     "true_wz": 0.0, "cmd_vx": speed, "cmd_vy": 0.0, "cmd_wz": 0.0,
+                     "power_w": 60.0 + 40.0 * v + rng.normal(0, 5), "leg_tau_sq":
+                     800.0 + rng.normal(0, 50), "contact": contacts, "goal_index": 0.0,
+                     "person_clearance_m": 2.0 + 3 * abs(math.sin(t / 7)), "blocked": 0.0,
+                     "q": np.zeros(16), "qd": np.zeros(16), "tau": np.zeros(16)})
+        s += v * 0.1
+        t += 0.1
+    return tele.array()
