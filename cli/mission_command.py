@@ -97,20 +97,44 @@ def mission(
     fast: Annotated[bool, typer.Option("--fast", help="As fast as the machine allows "
                                        "(default: real time).")] = False,
     seed: Annotated[int, typer.Option(help="Seed of the sensor noise.")] = 0,
+    mcap: Annotated[Path | None, typer.Option(
+        "--mcap", help="Also write the recording (poses, commands, joint states, events, "
+        "statistics) to this MCAP file, for Foxglove.", dir_okay=False)] = None,
     maps: MapsOption = None, as_json: JsonOption = False,
 ) -> None:
     """Run a closed-loop mission headless and print its summary (speed, COT, tracking, ...)."""
     from app.autonomy.graph import GraphError
+    from app.mission_records import MemoryRecorder
     from app.mission_setup import MissionSetupError
     from app.planning import GoalError
     from policies.checkpoints import CheckpointError
     from sim.site import SiteError
 
+    recorder = MemoryRecorder() if mcap is not None else None
+    start_ns = time.time_ns()
     try:
-        summary = run_headless(site, maps, parse_goals(goals), navigator, fast, seed)
+        summary = run_headless(site, maps, parse_goals(goals), navigator, fast, seed,
+                               publishers=(recorder,) if recorder else ())
     except (SiteError, GraphError, GoalError, MissionSetupError, CheckpointError,
             ValueError) as err:
         fail(str(err))
+    if recorder is not None:
+        summary["mcap"] = str(write_recording(recorder, mcap, summary, goals, start_ns))
     emit(summary, as_json)
     if summary["state"] != "succeeded":
         raise typer.Exit(1)
+
+
+def write_recording(recorder, path: Path, summary: dict, goals: str, start_ns: int) -> Path:
+    """The mission's recording as MCAP at `path` (see app.mcap_export)."""
+    metadata = {"site": str(summary.get("site", "")), "goals": goals,
+                "state": str(summary.get("state", "")),
+                "navigator": str(summary.get("navigator", ""))}
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with path.open("wb") as out:
+            recorder.write_mcap(out, metadata, start_ns)
+    except OSError as err:
+        fail(f"cannot write {path}: {err}")
+    log.info("recording written to %s", path)
+    return path
