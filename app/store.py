@@ -35,6 +35,7 @@ from sqlalchemy import (
     update,
 )
 from sqlalchemy.engine import Engine
+from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column, sessionmaker
 
 from app.mission_states import ACTIVE, MissionState, can_transition
@@ -331,13 +332,19 @@ class Store:
         """Keep a mission's statistics (replacing any kept before); `headline` is the part
         `statistics_headlines` hands out."""
         data = zlib.compress(json.dumps(statistics, allow_nan=False).encode(), 6)
-        with self._session.begin() as s:
-            self._row(s, mission_id)
-            row = s.get(StatisticsRow, mission_id)
-            if row is None:
-                s.add(StatisticsRow(mission_id=mission_id, headline=headline, data=data))
-            else:
-                row.headline, row.data, row.updated_at = headline, data, _now()
+        for attempt in range(2):  # another writer may insert between our look and our insert
+            try:
+                with self._session.begin() as s:
+                    self._row(s, mission_id)
+                    row = s.get(StatisticsRow, mission_id)
+                    if row is None:
+                        s.add(StatisticsRow(mission_id=mission_id, headline=headline, data=data))
+                    else:
+                        row.headline, row.data, row.updated_at = headline, data, _now()
+                return
+            except IntegrityError:
+                if attempt:
+                    raise
 
     def statistics(self, mission_id: int) -> dict | None:
         """The statistics kept with a mission, or None."""

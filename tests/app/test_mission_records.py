@@ -183,3 +183,25 @@ def test_store_recorder_reports_the_share_of_the_leg_done(tmp_path):
     recorder.flush(1.0)
     assert store.get_mission(mission_id).summary["progress"]["leg_fraction"] == 0.8
     assert store.get_mission(mission_id).state == MissionState.RUNNING
+
+
+def test_statistics_kept_twice_at_once_keep_one_row(tmp_path):
+    import threading
+
+    store = Store(f"sqlite:///{tmp_path / 'db.sqlite'}")
+    mission_id = store_finished_mission(store)
+    errors = []
+
+    def keep():
+        try:
+            record_statistics(store, mission_id)
+        except Exception as err:  # the test reports it below
+            errors.append(err)
+
+    threads = [threading.Thread(target=keep) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert errors == []
+    assert store.statistics(mission_id)["samples"] == 5
