@@ -54,9 +54,9 @@ class Selection:
         if self.text is not None:
             self.text.visible = graph is not None
             chosen = ", ".join(str(n) for n in shown) or "none"
-            self.text.content = f"Selected nodes: {chosen} " + (
-                "(a one-way edge goes from the first to the second)" if len(shown) == 2 else
-                "(click a node to select it)")
+            hint = ("(click a node to select it)", "(click another to make a pair)",
+                    "(a one-way edge goes from the first to the second)")[len(shown)]
+            self.text.content = f"Selected nodes: {chosen} {hint}"
         self.draw_markers(scene, graph)
         if not shown:
             if self.gizmo is not None:

@@ -209,7 +209,7 @@ def test_each_browser_has_its_own_selection(view, services):
     assert (view.selection(7), view.selection(8), view.selected) == ([1, 2], [3], [])
     text = {who: view._selections[who].text.content for who in (7, 8)}
     assert text[7].startswith("Selected nodes: 1, 2 (a one-way edge goes from the first")
-    assert text[8].startswith("Selected nodes: 3 (click a node")
+    assert text[8] == "Selected nodes: 3 (click another to make a pair)"
     [edge] = view.connect(both_ways=False, who=7)
     assert (view.draft.edges_with_id(edge)[0].start, view.draft.edges_with_id(edge)[0].end) == (
         1, 2)
