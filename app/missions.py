@@ -42,6 +42,13 @@ class MissionService:
             self.worker.notify()
         return mission
 
+    def preview(self, site: str, goals: list[dict]) -> tuple[list[dict], dict]:
+        """Resolve and plan goals as `create` would, storing nothing (raises GoalError): the
+        3D view's goals before its Start."""
+        if len(goals) > self.settings.max_goals:
+            raise GoalError(f"a mission takes at most {self.settings.max_goals} goals")
+        return self._plan(site, goals)
+
     def add_goals(self, mission_id: int, goals: list[dict]) -> Mission:
         """Append goals to a queued mission (raises InvalidTransition once it has started)."""
         mission = self.get(mission_id)

@@ -7,7 +7,7 @@ import viser
 MODES = ("Goals", "Author graph")
 HELP = {
     "Goals": "Click on the ground to add a goal: it snaps to the nearest node and the route "
-             "is planned from the last goal (or the spawn).",
+             "is planned from the last goal (or the spawn). **Start mission** sends the robot.",
     "Author graph": "Click on the ground to add a node; click a node to select it (the last "
                     "two clicked are the selection). Drag the selected node with the gizmo. "
                     "Changes stay in a draft until **Save**.",
@@ -22,8 +22,11 @@ class Panels:
     # goals
     goals_folder: viser.GuiFolderHandle
     mission: viser.GuiMarkdownHandle
-    new_mission: viser.GuiButtonHandle
+    start_mission: viser.GuiButtonHandle
+    pause_mission: viser.GuiButtonHandle
+    resume_mission: viser.GuiButtonHandle
     cancel_mission: viser.GuiButtonHandle
+    new_mission: viser.GuiButtonHandle
     # authoring
     author_folder: viser.GuiFolderHandle
     selection: viser.GuiMarkdownHandle
@@ -56,8 +59,15 @@ def build_panels(server: viser.ViserServer) -> Panels:
     goals_folder = gui.add_folder("Mission")
     with goals_folder:
         mission = gui.add_markdown("No mission yet.")
-        new_mission = gui.add_button("New mission", hint="The next goal starts a new mission.")
-        cancel_mission = gui.add_button("Cancel mission", color="red")
+        start_mission = gui.add_button("Start mission", color="green", disabled=True,
+                                       hint="Queue the goals clicked as a mission: the robot "
+                                            "takes it when it is free.")
+        pause_mission = gui.add_button("Pause", disabled=True,
+                                       hint="Stop the robot where it is.")
+        resume_mission = gui.add_button("Resume", disabled=True)
+        cancel_mission = gui.add_button("Cancel mission", color="red", disabled=True)
+        new_mission = gui.add_button("Clear goals", disabled=True,
+                                     hint="Forget the goals clicked (not started yet).")
 
     author_folder = gui.add_folder("Graph authoring", visible=False)
     with author_folder:
@@ -82,7 +92,8 @@ def build_panels(server: viser.ViserServer) -> Panels:
         discard = gui.add_button("Discard draft")
         restore = gui.add_button("Restore previous version")
         problems = gui.add_markdown("")
-    return Panels(mode, help_text, site, goals_folder, mission, new_mission,
-                  cancel_mission, author_folder, selection, connect_one_way, connect_both,
-                  delete_node, delete_edges, speed_limit, cost, apply_edge, close_edges,
-                  reopen_edges, goal_name, apply_name, save, discard, restore, problems)
+    return Panels(mode, help_text, site, goals_folder, mission, start_mission, pause_mission,
+                  resume_mission, cancel_mission, new_mission, author_folder, selection,
+                  connect_one_way, connect_both, delete_node, delete_edges, speed_limit, cost,
+                  apply_edge, close_edges, reopen_edges, goal_name, apply_name, save, discard,
+                  restore, problems)

@@ -1,9 +1,13 @@
-"""The dashboard's 3D view: goal clicking and graph authoring on one site.
+"""The dashboard's 3D view: goal clicking, mission controls, the live mission and graph
+authoring on one site.
 
-The view holds no mission or graph logic of its own: goals go through `MissionService`
-(create or extend a queued mission), graph changes through `SiteGraphs` (validated, atomic,
-versioned). Authoring edits a draft copy of the graph; **Save** hands the draft to the service,
-which refuses it with the problems listed when it has errors.
+The view holds no mission or graph logic of its own: goals and the mission controls go through
+`MissionService` (frontend/mission_controls.py: the goals clicked are a draft until **Start**
+queues them), graph changes through `SiteGraphs` (validated, atomic, versioned). Authoring
+edits a draft copy of the graph; **Save** hands the draft to the service, which refuses it with
+the problems listed when it has errors. While a mission runs, the view's `LivePublisher` (in
+the worker's publishers) draws it at 10 Hz from a thread of its own (frontend/live.py,
+frontend/live_scene.py) and tells its events as notifications.
 
 Every action is a method taking map coordinates or ids (`add_goal`, `author_click`, `connect`,
 `save`, ...), so that tests drive the same code as clicks in the browser. The draft and the mode
@@ -12,17 +16,21 @@ by its viser client id in `who` (LOCAL, for calls made without a browser, has it
 """
 
 import logging
-import math
 import secrets
 import threading
+import time
 
 import viser
 
 from app.autonomy.graph import MAX_NAME, GraphProblem, NavGraph
+from app.autonomy.mission_runner import MissionEvent, MissionResult
 from app.planning import GoalError
 from app.services import Services
 from app.site_graphs import GraphRejected
 from app.store import InvalidTransition, Mission
+from frontend.live import History, LivePublisher, LiveSample
+from frontend.live_scene import LiveScene
+from frontend.mission_controls import ControlError, GoalsDraft, MissionControls
 from frontend.panels import HELP, MODES, build_panels
 from frontend.scene import DashboardScene
 from frontend.selection import Selection
@@ -31,6 +39,17 @@ from sim.world import World
 log = logging.getLogger("citynav.view")
 LOCAL = None
 """`who` for calls made without a browser."""
+IDLE_S = 1.0  # s between refreshes of the mission panel (its state changes in the worker)
+NOTIFIED = {  # mission events told as notifications: title, colour
+    "start": ("Mission started", "blue"),
+    "replan": ("Re-plan", "yellow"),
+    "localization_degenerate": ("Localization degraded", "orange"),
+    "localization_lost": ("Localization lost", "red"),
+    "localization_recovered": ("Localization recovered", "green"),
+    "goal_reached": ("Goal reached", "green"),
+}
+ENDED = {"succeeded": ("Mission succeeded", "green"), "failed": ("Mission failed", "red"),
+         "cancelled": ("Mission cancelled", "gray")}
 
 
 class ViewError(RuntimeError):
@@ -48,12 +67,16 @@ class DashboardView:
         self.scene = DashboardScene(self.server, world.model, world.data,
                                     environment_map=environment_map)
         self.panels = build_panels(self.server)
+        self.controls = MissionControls(services, self.site.name, self.panels, self.scene)
+        self.live = LiveScene(self.server, self.scene)
+        self.publisher = LivePublisher(self, [f.name.rsplit("/", 1)[1]
+                                              for f in self.scene.bodies.values()])
         self._tokens: dict[int, viser.GuiTextHandle] = {}
         self.local_token = ""
         """The token for calls made without a browser (when the service is exposed)."""
         self._lock = threading.RLock()
+        self._last_idle = 0.0
         self.mode = MODES[0]
-        self.mission_id: int | None = None
         self.draft: NavGraph | None = None
         self.dirty = False
         self._selections: dict[int | None, Selection] = {
@@ -64,12 +87,24 @@ class DashboardView:
         self.server.on_client_disconnect(self._disconnected)
         services.graphs.subscribe(self._graph_changed)
         self.refresh()
+        if services.missions.worker is not None:  # every mission the service runs, live
+            services.missions.worker.publishers.append(self.publisher)
+        self.publisher.start()
 
     @property
     def url(self) -> str:
         return f"http://{self.server.get_host()}:{self.server.get_port()}/"
 
+    @property
+    def mission_id(self) -> int | None:
+        """The mission last started here."""
+        return self.controls.mission_id
+
     def stop(self) -> None:
+        worker = self.services.missions.worker
+        if worker is not None and self.publisher in worker.publishers:
+            worker.publishers.remove(self.publisher)
+        self.publisher.stop()
         self.server.stop()
 
     @property
@@ -119,6 +154,9 @@ class DashboardView:
         p.mode.on_update(lambda event: self._guard(self.set_mode, p.mode.value,
                                                    who=event.client_id))
         actions = [(p.new_mission, lambda who: self.new_mission()),
+                   (p.start_mission, lambda who: self.start_mission(who)),
+                   (p.pause_mission, lambda who: self.pause_mission(who)),
+                   (p.resume_mission, lambda who: self.resume_mission(who)),
                    (p.cancel_mission, lambda who: self.cancel_mission(who)),
                    (p.connect_one_way, lambda who: self.connect(both_ways=False, who=who)),
                    (p.connect_both, lambda who: self.connect(both_ways=True, who=who)),
@@ -143,7 +181,8 @@ class DashboardView:
         try:
             with self._lock:
                 return action(*args)
-        except (ViewError, GoalError, InvalidTransition, GraphRejected, KeyError) as err:
+        except (ViewError, ControlError, GoalError, InvalidTransition, GraphRejected,
+                KeyError) as err:
             message = str(err.args[0]) if isinstance(err, KeyError) and err.args else str(err)
             self._notify("Not done", message, "red", who)
         return None
@@ -186,54 +225,65 @@ class DashboardView:
             selection.clear()
         self.refresh()
 
-    # --- goals ----------------------------------------------------------------------------------
+    # --- goals and the mission -----------------------------------------------------------------
 
-    def add_goal(self, x: float, y: float, who: int | None = LOCAL) -> Mission:
-        """A goal at a map point: extends the current queued mission, or starts a new one."""
+    def add_goal(self, x: float, y: float, who: int | None = LOCAL) -> GoalsDraft:
+        """A goal at a map point, added to the goals clicked (planned, not started)."""
         self._authorize(who)
-        missions = self.services.missions
-        goal = {"x": round(x, 3), "y": round(y, 3)}
-        current = self._current_mission()
-        if current is not None and current.state == "queued":
-            mission = missions.add_goals(current.id, [goal])
-        else:
-            mission = missions.create(self.site.name, [goal])
-        self.mission_id = mission.id
-        self.show_mission(mission)
-        return mission
+        return self.controls.add_goal(x, y)
 
     def new_mission(self) -> None:
-        self.mission_id = None
-        self.show_mission(None)
+        """Forget the goals clicked."""
+        self.controls.clear()
 
-    def cancel_mission(self, who: int | None = LOCAL) -> None:
+    def start_mission(self, who: int | None = LOCAL) -> Mission:
+        """Queue the goals clicked as a mission: the service's worker runs it."""
         self._authorize(who)
-        current = self._current_mission()
-        if current is None:
-            raise ViewError("no mission to cancel")
-        self.show_mission(self.services.missions.cancel(current.id))
+        return self.controls.start()
 
-    def _current_mission(self) -> Mission | None:
-        if self.mission_id is None:
-            return None
-        return self.services.store.get_mission(self.mission_id)
+    def pause_mission(self, who: int | None = LOCAL) -> Mission:
+        self._authorize(who)
+        return self.controls.pause()
 
-    def show_mission(self, mission: Mission | None) -> None:
-        if mission is None:
-            self.panels.mission.content = "No mission yet: click on the ground to add a goal."
-            self.scene.show_route([])
-            self.scene.show_goals([])
+    def resume_mission(self, who: int | None = LOCAL) -> Mission:
+        self._authorize(who)
+        return self.controls.resume()
+
+    def cancel_mission(self, who: int | None = LOCAL) -> Mission:
+        self._authorize(who)
+        return self.controls.cancel()
+
+    # --- the live mission (the publisher's thread; frontend/live.py) ---------------------------
+
+    def show(self, sample: LiveSample, history: History) -> None:
+        worker = self.services.missions.worker
+        current = worker.current if worker is not None else None
+        self.live.draw(sample, history, f"Mission {current}" if current else "Mission")
+
+    def announce(self, item: MissionEvent | MissionResult) -> None:
+        """Mission events as notifications to every browser; the end also clears the live
+        layers and updates the panel."""
+        if isinstance(item, MissionResult):
+            self.live.ended()
+            title, colour = ENDED.get(item.state, ("Mission ended", "gray"))
+            self._notify(title, item.reason, colour,
+                         auto_close_seconds=None if item.state == "failed" else 8.0)
+            with self._lock:
+                self.controls.show()
+        elif item.kind in NOTIFIED:
+            title, colour = NOTIFIED[item.kind]
+            self._notify(title, f"t = {item.t:.1f} s: {item.message}", colour)
+
+    def idle(self) -> None:
+        """About once a second: the mission panel follows the state (set by the worker or the
+        API) without a click."""
+        now = time.monotonic()
+        if now - self._last_idle < IDLE_S:
             return
-        lines = [f"**Mission {mission.id}** ({mission.state.value}), {len(mission.goals)} "
-                 f"goal(s):"]
-        for k, goal in enumerate(mission.goals):
-            lines.append(f"{k + 1}. {goal_label(goal)}")
-        plan = mission.plan
-        lines.append(f"\nRoute {plan.get('length_m', 0):.0f} m, ETA "
-                     f"{_duration(plan.get('eta_s', 0))}")
-        self.panels.mission.content = "\n".join(lines)
-        self.scene.show_route([tuple(p) for p in plan.get("points", [])])
-        self.scene.show_goals([(g["x"], g["y"], goal_label(g)) for g in mission.goals])
+        self._last_idle = now
+        if self.mode == MODES[0]:
+            with self._lock:
+                self.controls.show()
 
     # --- authoring ------------------------------------------------------------------------------
 
@@ -408,7 +458,7 @@ class DashboardView:
         for who in list(self._selections):
             self._show_selection(who)
         if not authoring:
-            self.show_mission(self._current_mission())
+            self.controls.show(force=True)
 
     def _show_selection(self, who: int | None) -> None:
         selection = self._selections.get(who)
@@ -451,24 +501,15 @@ class DashboardView:
         z = self.scene.ground_z(cx, cy)
         self.scene.set_camera((cx, cy, z), (cx, cy - 0.45 * span, z + 0.6 * span))
 
-    def _notify(self, title: str, body: str, color: str, who: int | None = LOCAL) -> None:
-        """To the browser `who` (to every browser for LOCAL)."""
+    def _notify(self, title: str, body: str, color: str, who: int | None = LOCAL,
+                auto_close_seconds: float | None = 6.0) -> None:
+        """To the browser `who` (to every browser for LOCAL); None: stays until closed."""
         log.info("%s: %s", title, body)
         clients = self.server.get_clients()
         for client_id, client in clients.items():
             if who is LOCAL or client_id == who:
-                client.add_notification(title, body, color=color, auto_close_seconds=6.0)
-
-
-def goal_label(goal: dict) -> str:
-    """A resolved goal as it reads in the panel and the scene: "Bakery (node 65)", "node 65"."""
-    node, name = goal["node"], goal.get("name")
-    return f"{name} (node {node})" if name and name != f"node {node}" else f"node {node}"
-
-
-def _duration(seconds: float) -> str:
-    minutes, secs = divmod(int(math.ceil(seconds)), 60)
-    return f"{minutes} min {secs:02d} s" if minutes else f"{secs} s"
+                client.add_notification(title, body, color=color,
+                                        auto_close_seconds=auto_close_seconds)
 
 
 def _problems_markdown(problems: list[GraphProblem], title: str) -> str:

@@ -1,5 +1,6 @@
 """The dashboard in a headless chromium: the twin renders, a click on the ground becomes a goal
-the service reports, and an authored node and edge survive a reload.
+that Start turns into a mission the service reports, and an authored node and edge survive a
+reload.
 
 The whole dashboard runs here as `citynav serve` runs it: uvicorn (in a thread) and the viser
 view sharing one set of services, on the test site (tests/navsite.py). The camera is placed
@@ -148,6 +149,9 @@ def test_view_renders_the_twin(browser, dashboard):
 def test_click_on_the_ground_creates_a_goal(browser, dashboard):
     page = open_view(browser, dashboard)
     page.mouse.click(VIEWPORT[0] / 2, VIEWPORT[1] / 2)
+    page.get_by_text("(not started)").wait_for(timeout=10_000)
+    assert httpx.get(f"{dashboard.api}/api/missions").json()["count"] == 0
+    page.get_by_role("button", name="Start mission").click()
     answer = poll(lambda: httpx.get(f"{dashboard.api}/api/missions").json(),
                   lambda m: m["count"] > 0)
     page.close()

@@ -1,5 +1,6 @@
-"""The 3D view's actions without a browser: goals become missions, authoring goes through the
-service (validated, versioned), the token is asked for when the service is exposed."""
+"""The 3D view's actions without a browser: goals clicked become a mission on Start, authoring
+goes through the service (validated, versioned), the token is asked for when the service is
+exposed."""
 
 import json
 from pathlib import Path
@@ -8,6 +9,8 @@ import pytest
 
 from app.services import Services
 from app.site_graphs import GraphRejected
+from app.store import InvalidTransition
+from frontend.mission_controls import ControlError
 from frontend.view import DashboardView, ViewError
 from tests.navsite import free_port, service_settings
 
@@ -30,34 +33,56 @@ def graph_on_disk(services: Services) -> dict:
     return json.loads((services.settings.maps / "test" / "graph.geojson").read_text())
 
 
-def test_click_ray_on_the_ground_adds_goals_to_one_mission(view, services):
+def test_clicked_goals_become_one_mission_on_start(view, services):
     # A ray from above, aimed at (9.5, 9.0) on the ground: snaps to node 3 (10, 10).
     view._on_click(type("Click", (), {"ray_origin": (9.5, -21.0, 40.0),
                                       "ray_direction": (0.0, 0.6, -0.8)})())
+    draft = view.add_goal(0.5, 10.0)  # next to node 4: the goals clicked grow
+    assert services.store.list_missions()[1] == 0  # nothing queued before Start
+    assert [g["node"] for g in draft.goals] == [3, 4] and draft.plan["nodes"] == [1, 2, 3, 4]
+    assert "not started" in view.panels.mission.content
+    assert not view.panels.start_mission.disabled and view.panels.pause_mission.disabled
+    mission = view.start_mission()
     missions, count = services.store.list_missions()
-    assert count == 1
-    goal = missions[0].goals[0]
+    assert count == 1 and missions[0].id == mission.id == view.mission_id
+    goal = mission.goals[0]
     assert goal["node"] == 3 and goal["requested"] == pytest.approx({"x": 9.5, "y": 9.0})
-    view.add_goal(0.5, 10.0)  # next to node 4: the same queued mission grows
-    mission = services.store.get_mission(missions[0].id)
-    assert [g["node"] for g in mission.goals] == [3, 4]
-    assert mission.plan["nodes"] == [1, 2, 3, 4]
-    assert "Mission" in view.panels.mission.content
-    view.new_mission()
+    assert [g["node"] for g in mission.goals] == [3, 4] and mission.state == "queued"
+    assert f"Mission {mission.id}** (queued)" in view.panels.mission.content
+    assert view.panels.start_mission.disabled and not view.panels.cancel_mission.disabled
+    view.add_goal(10.0, 0.0)  # the next mission's goals
+    view.new_mission()  # forgotten
+    with pytest.raises(ControlError, match="add goals first"):
+        view.start_mission()
+    assert services.store.list_missions()[1] == 1
+
+
+def test_pause_and_resume_need_a_running_mission(view, services):
+    """This service runs no missions: the mission stays queued and the service refuses."""
     view.add_goal(10.0, 0.0)
-    assert services.store.list_missions()[1] == 2
+    view.start_mission()
+    with pytest.raises(InvalidTransition):
+        view.pause_mission()
+    view._guard(view.resume_mission)  # a refusal is a notification, not a traceback
+    assert view.cancel_mission().state == "cancelled"
+    with pytest.raises(ControlError, match="no mission to pause"):
+        view.pause_mission()
 
 
 def test_goal_far_from_the_graph_is_refused(view, services):
     view._guard(view.add_goal, -19.0, 29.0)  # 26.2 m from node 4: beyond max_snap_m (25)
+    assert view.controls.draft is None
+    view._guard(view.start_mission)
     assert services.store.list_missions()[1] == 0
 
 
-def test_cancelled_mission_is_not_extended(view, services):
-    first = view.add_goal(10.0, 0.0)
+def test_goals_after_a_start_make_another_mission(view, services):
+    view.add_goal(10.0, 0.0)
+    first = view.start_mission()
     view.cancel_mission()
-    second = view.add_goal(0.0, 11.0)
-    assert second.id != first.id
+    view.add_goal(0.0, 11.0)
+    second = view.start_mission()
+    assert second.id != first.id and [g["node"] for g in second.goals] == [4]
     assert services.store.get_mission(first.id).state == "cancelled"
 
 
@@ -129,6 +154,9 @@ def test_changes_need_the_token_when_exposed(tmp_path):
             view.add_goal(10.0, 0.0)
         view.local_token = "s3cret"
         assert view.add_goal(10.0, 0.0).goals[0]["node"] == 2
+        view.local_token = ""
+        with pytest.raises(ViewError, match="token"):
+            view.start_mission()
     finally:
         view.stop()
         services.close()
