@@ -31,7 +31,7 @@ HEIGHT_RANGE = (-0.5, 1.0)  # m around the ground under the robot: the colour ma
 PLOT_S = 0.5  # s: the plots at 2 Hz beside the scene's 10 Hz
 LIVE_COLOURS = {"route": (0, 200, 230), "wp1": (255, 215, 0), "wp2": (255, 140, 0),
                 "command": (230, 30, 200), "path": (255, 255, 255), "people": (255, 90, 40),
-                "lidar": (120, 255, 120)}
+                "lidar": (240, 240, 250)}
 # a perceptual ramp (low: blue, high: yellow) for the elevation map
 RAMP = np.array([[48, 18, 59], [70, 107, 227], [40, 188, 235], [50, 241, 151],
                  [164, 252, 60], [238, 207, 58], [251, 128, 34], [212, 52, 6]], dtype=float)
@@ -134,7 +134,7 @@ class LiveScene:
             self.cot_plot = gui.add_uplot(
                 empty[:2], (uplot.Series(label="t"),
                             uplot.Series(label="COT", stroke="#2ca02c", width=2)),
-                title="COT_mech (moving > 0.2 m/s)", axes=axes, height=150,
+                title="COT_mech (held below 0.2 m/s)", axes=axes, height=150,
                 scales={"x": uplot.Scale(time=False), "y": uplot.Scale(range=(0.0, None))})
         self.show_lidar.on_update(lambda _: None if self.show_lidar.value else
                                   setattr(self.lidar, "visible", False))
@@ -152,7 +152,7 @@ class LiveScene:
             self.estimate.visible = True
             self._elevation(sample, ground)
             self._people(sample, ground)
-            self._lidar(sample, ground)
+            self._lidar(sample)
             self._route(sample)
             self._waypoints(sample, ground)
             self._command(sample)
@@ -163,12 +163,14 @@ class LiveScene:
             self._plotted = now
             self._plots(history)
 
-    def ended(self) -> None:
+    def ended(self, mission: str, state: str, reason: str) -> None:
         """The mission is over: the moving layers go, the robot stays where it stopped."""
         with self.server.atomic():
             for handle in (self.command, self.path, self.lidar, *self.wp, self.route):
                 handle.visible = False
         self._route_key = None
+        self.status.content = f"**{mission}** {state}: {reason}"
+        self.progress.content = ""
 
     def _bodies(self, sample: LiveSample) -> None:
         for frame, pos, quat in zip(self.frames, sample.body_pos, sample.body_quat,
@@ -197,14 +199,13 @@ class LiveScene:
         self.people.point_size = 2 * buffer.config.radius
         self.people.visible = True
 
-    def _lidar(self, sample: LiveSample, ground: float) -> None:
+    def _lidar(self, sample: LiveSample) -> None:
         if not self.show_lidar.value:
             return
         points = lidar_points(sample)
         if not len(points):
             return  # the sweeps come every tick; a tick without them keeps the last drawn
         self.lidar.points = points.astype(np.float32)
-        self.lidar.colors = height_colours(points[:, 2], ground)
         self.lidar.visible = True
 
     def _route(self, sample: LiveSample) -> None:
@@ -275,7 +276,17 @@ class LiveScene:
     def _plots(self, history: History) -> None:
         t = history.t - history.t[-1]  # seconds before now
         self.speed_plot.data = (t, history.speed, history.command)
-        self.cot_plot.data = (t, history.cot)
+        cot = hold_last(history.cot)  # uPlot draws no NaN: from the first moving tick on
+        moving = np.isfinite(cot)
+        if moving.any():
+            first = int(np.argmax(moving))
+            self.cot_plot.data = (t[first:], cot[first:])
+
+
+def hold_last(values: np.ndarray) -> np.ndarray:
+    """Each NaN replaced by the last finite value before it (NaN while there is none)."""
+    last = np.maximum.accumulate(np.where(np.isfinite(values), np.arange(len(values)), -1))
+    return np.where(last >= 0, values[np.maximum(last, 0)], np.nan)
 
 
 def _status(code: float) -> str:

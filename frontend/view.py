@@ -76,6 +76,7 @@ class DashboardView:
         """The token for calls made without a browser (when the service is exposed)."""
         self._lock = threading.RLock()
         self._last_idle = 0.0
+        self._live_mission: int | None = None
         self.mode = MODES[0]
         self.draft: NavGraph | None = None
         self.dirty = False
@@ -256,15 +257,21 @@ class DashboardView:
     # --- the live mission (the publisher's thread; frontend/live.py) ---------------------------
 
     def show(self, sample: LiveSample, history: History) -> None:
+        self.live.draw(sample, history, self._live_title())
+
+    def _live_title(self) -> str:
+        """"Mission 3": the one the worker runs (or ran last: its end is told after it)."""
         worker = self.services.missions.worker
         current = worker.current if worker is not None else None
-        self.live.draw(sample, history, f"Mission {current}" if current else "Mission")
+        if current is not None:
+            self._live_mission = current
+        return f"Mission {self._live_mission}" if self._live_mission is not None else "Mission"
 
     def announce(self, item: MissionEvent | MissionResult) -> None:
         """Mission events as notifications to every browser; the end also clears the live
         layers and updates the panel."""
         if isinstance(item, MissionResult):
-            self.live.ended()
+            self.live.ended(self._live_title(), item.state, item.reason)
             title, colour = ENDED.get(item.state, ("Mission ended", "gray"))
             self._notify(title, item.reason, colour,
                          auto_close_seconds=None if item.state == "failed" else 8.0)

@@ -147,6 +147,7 @@ def test_push_updates_the_scene_handles(view, world):
     elevation = np.asarray(live.elevation.points)
     assert live.elevation.visible and 50 <= len(elevation) <= 150  # 40 x 40 cells, every 4th
     assert elevation[:, 2] == pytest.approx(0.1, abs=1e-3)
+    assert elevation[:, :2].mean(axis=0) == pytest.approx([3.5, 4.0], abs=0.15)  # the patch
     assert len(live.elevation.colors) == len(elevation)
     assert live.people.visible and np.asarray(live.people.points)[0, :2] == pytest.approx(
         [5.5, 4.0])
@@ -165,11 +166,18 @@ def test_push_updates_the_scene_handles(view, world):
     assert len(t) == 2 and speed == pytest.approx([1.0, 1.0]) and command[-1] == 1.2
     cot = live.cot_plot.data[1]
     assert cot[-1] == pytest.approx(150.0 / (world.index.mass * 9.81 * 1.0))
+    slow = make_frame(world, t=1.2, xy=(3.5, 4.0))
+    slow.row[INDEX["true_vx"]] = 0.1  # below 0.2 m/s: COT held at the last moving value
+    publisher.tick(slow)
+    live._plotted = -np.inf
+    publisher.push()
+    assert live.cot_plot.data[1] == pytest.approx([cot[-1]] * 3)
     view.live.show_lidar.value = False
     publisher.close(MissionResult("succeeded", "all 1 goals reached", 1, 1, 0, 0, 0, "planner",
                                   1.1, 1.0, {}, {}, {}))
     publisher.push()
     assert not live.command.visible and not live.route.visible
+    assert "succeeded: all 1 goals reached" in live.status.content
 
 
 def test_events_become_notifications(view, world, monkeypatch):
