@@ -105,7 +105,7 @@ class FailingLocalizer(Localizer):
 def test_lost_localization_stops_the_robot_and_fails_with_a_reason(setup, site):
     graph = load_graph(site.graph_path)
     runner = setup.runner(site, graph, [MissionGoal(63, "Plaza lawn")], "planner",
-                          config=RunnerConfig(lost_timeout_s=4.0))
+                          config=RunnerConfig(lost_timeout_s=6.0))
     runner.perception.localizer_factory = FailingLocalizer
     result = runner.run()
     assert result.state == "failed" and "localization lost" in result.reason
@@ -114,8 +114,12 @@ def test_lost_localization_stops_the_robot_and_fails_with_a_reason(setup, site):
     lost = column(rows, "loc_status") == 2
     first_lost = t[lost][0]
     assert first_lost > 3.0
-    # From LOST on: no command, and the robot has stopped within 1.5 s
+    # From LOST on: no command, and the robot brakes to a stand within 4.5 s and 5 m (the LLC
+    # brakes from 1.8 m/s at about 0.5 m/s^2)
     assert np.all(column(rows, "cmd_vx")[lost] == 0.0)
     speed = np.hypot(column(rows, "true_vx"), column(rows, "true_vy"))
     assert speed[t < first_lost].max() > 0.8  # it was driving
-    assert speed[t > first_lost + 1.5].max() < 0.15
+    assert speed[t > first_lost + 4.5].max() < 0.15
+    x, y = column(rows, "true_x"), column(rows, "true_y")
+    after = t >= first_lost
+    assert np.sum(np.hypot(np.diff(x[after]), np.diff(y[after]))) < 5.0

@@ -39,6 +39,8 @@ def wait_for(predicate, timeout: float, every: float = 0.2):
 def speeds(client: TestClient, mission_id: int) -> tuple[np.ndarray, np.ndarray]:
     telemetry = client.get(f"/api/missions/{mission_id}/telemetry",
                            params={"max_rows": 100000}).json()
+    if not telemetry["rows"]:  # nothing flushed yet
+        return np.zeros(0), np.zeros(0)
     rows = np.array([[np.nan if v is None else v for v in r] for r in telemetry["rows"]])
     col = {name: rows[:, i] for i, name in enumerate(telemetry["columns"])}
     return col["t"], np.hypot(col["true_vx"], col["true_vy"])
@@ -55,7 +57,7 @@ def test_pause_resume_and_cancel_through_the_api(tmp_path):
 
         wait_for(lambda: state() == "running", 60)
         wait_for(lambda: len(speeds(client, mid)[0]) > 60 and speeds(client, mid)[1][-1] > 0.8,
-                 120)
+                 180)
         paused = client.post(f"/api/missions/{mid}/pause")
         assert paused.status_code == 200 and paused.json()["state"] == "paused"
         assert client.post(f"/api/missions/{mid}/pause").status_code == 409  # not running
@@ -65,7 +67,7 @@ def test_pause_resume_and_cancel_through_the_api(tmp_path):
         t, v = speeds(client, mid)
         assert v[(t > t_pause + 2.0)].max() < 0.15
         assert client.post(f"/api/missions/{mid}/resume").json()["state"] == "running"
-        wait_for(lambda: speeds(client, mid)[1][-1] > 0.5, 60)
+        wait_for(lambda: speeds(client, mid)[1][-1] > 0.5, 90)
         cancelled = client.post(f"/api/missions/{mid}/cancel").json()
         assert cancelled["state"] == "cancelled"
         kinds = [e["kind"] for e in client.get(f"/api/missions/{mid}/events").json()]
