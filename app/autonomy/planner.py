@@ -40,7 +40,7 @@ class PlannerConfig:
     goal_tolerance: float = 1.0
     """m: if WP1 itself is lethal, the best safe cell this close to it is the goal."""
     cruise_speed: float = 1.8
-    curb_speed: float = 1.0
+    curb_speed: float = 1.4
     """m/s over a curb or step ahead."""
     min_speed: float = 0.3
     regulated_radius: float = 1.5
