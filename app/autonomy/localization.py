@@ -19,6 +19,7 @@ registrations on a grid around the dead-reckoned pose until one fits.
 
 import enum
 import time
+from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -66,10 +67,17 @@ class LocalizerConfig(BaseModel):
     min_fitness: float = 0.6
     fitness_drop: float = 0.8
     """a scan is rejected when its fitness falls below this fraction of the recent average."""
-    degeneracy_threshold: float = 0.065
+    degeneracy_threshold: float = 0.07
     """below it a scan is degenerate. On the default site's bench route the arcade's
     interior reads 0.02-0.05 and the open streets 0.08 and more (canyons along flat
     facades 0.08-0.10, squares 0.2): 0.1 flagged 4 % of the open-street scans."""
+    degeneracy_window: int = 3
+    """the status judges the median degeneracy of this many scans. Entering the arcade the
+    degeneracy ramps down through the threshold over ~2 m (0.19 -> 0.05), and scans near it
+    read within a few thousandths of it: judged one by one, a 5 % noise on the degeneracy
+    (the random health sample, another machine's arithmetic) moved the flagged share of the
+    arcade from 0.93 down to 0.885 (200 perturbed replays of the bench's scans); the median
+    of 3 at 0.07 keeps it at 0.915-0.93 with at most 1.4 % of open-street scans flagged."""
     degenerate_hold_scans: int = 15
     """the DEGENERATE status holds for this many scans after the last degenerate one (1.5 s
     at 10 Hz): leaving a corridor, the position along its axis carried by odometry is confirmed
@@ -288,9 +296,10 @@ class Localizer:
         self.sensor_pose = np.eye(4) if sensor_pose is None else np.asarray(sensor_pose, float)
         self.preprocessor = Preprocessor(cfg.max_range, cfg.min_range, True, cfg.threads)
         self.registration = Registration(cfg.max_iterations, cfg.convergence, cfg.threads)
-        self.thorough = Registration(15, 1e-3, cfg.threads)  # relocalization: far from the guess
+        self.thorough = Registration(50, 1e-4, cfg.threads)  # relocalization: far from the guess
         self.rejections = 0
         self.scans_since_degenerate = cfg.degenerate_hold_scans + 1
+        self.recent_degeneracy: deque[float] = deque(maxlen=cfg.degeneracy_window)
         self.status = Status.OK
         self.recent_fitness: float | None = None  # running average over accepted scans
         self.lost_scans = 0
@@ -328,7 +337,9 @@ class Localizer:
         health = assess(self.prescan, transform(sample, pose), cfg.inlier_distance)
         # Degenerate: along the weak direction, odometry weighed against the scan's information
         degenerate = health.degeneracy < cfg.degeneracy_threshold
-        self.scans_since_degenerate = 0 if degenerate else self.scans_since_degenerate + 1
+        self.recent_degeneracy.append(health.degeneracy)
+        weak = float(np.median(self.recent_degeneracy)) < cfg.degeneracy_threshold
+        self.scans_since_degenerate = 0 if weak else self.scans_since_degenerate + 1
         status = Status.DEGENERATE if self.scans_since_degenerate <= cfg.degenerate_hold_scans \
             else Status.OK
         covariance = np.eye(3) * cfg.fix_std ** 2
@@ -394,8 +405,10 @@ class Localizer:
                     start: float) -> Estimate:
         """LOST: score a grid of poses around the dead-reckoned one, refine the best few.
 
-        A result is taken only where the geometry is unambiguous (not degenerate: along a
-        corridor every shift fits alike); among near-equal fits, the one nearest the guess.
+        A fit is taken; among near-equal fits, the one nearest the guess. Where the geometry is
+        degenerate (along a corridor every shift fits alike) the fit fixes every direction but
+        the weak one, which keeps the dead-reckoned position, and the status is DEGENERATE:
+        waiting in a corridor for a fit that pins its axis would wait for ever.
         """
         cfg = self.config
         candidates = grid_candidates(guess, cfg.reloc_radius, cfg.reloc_step,
@@ -404,25 +417,34 @@ class Localizer:
         coarse = [assess(self.prescan, transform(probe, c), 2 * cfg.inlier_distance).fitness
                   for c in candidates]
         results = []
-        for i in np.argsort(coarse)[::-1][: cfg.reloc_refine]:
-            pose = self._align(source, candidates[i], 2 * cfg.max_correspondence, 2 * cfg.kernel,
-                               self.thorough)
-            pose = self._align(source, pose, cfg.max_correspondence, cfg.kernel, self.thorough)
+        best_coarse = [int(i) for i in np.argsort(coarse)[::-1][: cfg.reloc_refine]]
+        for start in [guess, *(candidates[i] for i in best_coarse)]:  # dead reckoning first
+            pose = start
+            for scale in (4.0, 2.0, 1.0):  # coarse to fine, as register_once
+                pose = self._align(source, pose, scale * cfg.max_correspondence,
+                                   scale * cfg.kernel, self.thorough)
             pose, _ = refine(self.prescan, source, pose, cfg.refine_distance,
                              cfg.refine_iterations + 1, cfg.refine_kernel)
             results.append((pose, assess(self.prescan, transform(sample, pose),
                                          cfg.inlier_distance)))
         top = max(h.fitness for _, h in results)
         best, best_health = min(
-            ((p, h) for p, h in results if h.fitness >= top - 0.02),
+            ((p, h) for p, h in results if h.fitness >= top - 0.005),
             key=lambda r: np.linalg.norm(r[0][:3, 3] - guess[:3, 3]))
-        found = best_health.fitness >= cfg.reloc_min_fitness and \
-            best_health.degeneracy >= cfg.degeneracy_threshold
-        status = Status.OK if found else Status.LOST
+        found = best_health.fitness >= cfg.reloc_min_fitness
+        degenerate = best_health.degeneracy < cfg.degeneracy_threshold
+        status = Status.LOST if not found else Status.DEGENERATE if degenerate else Status.OK
         if found:
             self.rejections = 0
             self._remember(best_health.fitness, reset=True)
+            weak = best_health.direction
+            dead_reckoned = float(weak @ self.covariance @ weak)  # grown while LOST
             self.covariance = np.eye(3) * cfg.fix_std ** 2
+            if degenerate:  # along the weak direction: where odometry says, as uncertain
+                best = best.copy()
+                best[:3, 3] += weak * (weak @ (guess[:3, 3] - best[:3, 3]))
+                self.covariance += np.outer(weak, weak) * dead_reckoned
+                self.scans_since_degenerate = 0
         self.pose, self.status = (best if found else guess), status
         return Estimate(self.pose.copy(), status, best_health, accepted=found, relocalized=found,
                         ms=(time.perf_counter() - start) * 1e3, position_std=self._std())

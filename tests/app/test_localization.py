@@ -167,3 +167,20 @@ def test_normals_are_those_of_the_faces(open_world):
     face = (np.abs(prescan.points[:, 0] + 4.2) < 0.01) & (np.abs(prescan.points[:, 1] - 4) < 0.1)
     face &= (prescan.points[:, 2] > 0.5) & (prescan.points[:, 2] < 1.5)
     assert face.any() and np.percentile(np.abs(prescan.normals[face, 0]), 5) > 0.99
+
+
+def test_lost_in_a_corridor_relocalizes_across_it_and_keeps_odometry_along_it(corridor_world):
+    prescan, scanner = corridor_world
+    truth = pose_from_xyz_rpy(2.0, 0.3, 0.9, 0.0, 0.0, 0.05)
+    localizer = Localizer(prescan, truth)
+    localizer.status = Status.LOST  # e.g. after five rejected sweeps
+    # Dead reckoning says 0.4 m further along the corridor, 0.5 m to the side, 8 deg off
+    localizer.pose = truth @ pose_from_xyz_rpy(0.4, -0.5, 0.0, 0.0, 0.0, np.radians(8.0))
+    guess_x = localizer.pose[0, 3]
+    scan = scanner.scan(truth)
+    estimate = localizer.update(scan.points, scan.timestamps, NO_MOTION)
+    assert estimate.relocalized and estimate.status is Status.DEGENERATE, estimate.health
+    assert estimate.pose[1, 3] == pytest.approx(0.3, abs=0.1)  # across: the fit
+    assert abs(np.degrees(yaw_of(np.linalg.inv(truth) @ estimate.pose))) < 1.0
+    assert estimate.pose[0, 3] == pytest.approx(guess_x, abs=0.02)  # along: odometry
+    assert estimate.position_std > 0.0
