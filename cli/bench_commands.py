@@ -75,6 +75,31 @@ def bench_api(maps: MapsOption = None, as_json: JsonOption = False,
         fail(str(err))
 
 
+@bench_app.command("live-view")
+def bench_live_view(maps: MapsOption = None, as_json: JsonOption = False,
+                    viewers: str = typer.Option("0,5", help="Browser counts to measure with, "
+                                                "comma-separated."),
+                    seconds: float = typer.Option(30.0, min=1.0, help="Mission seconds "
+                                                  "measured per run."),
+                    baseline: bool = typer.Option(True, help="Also run without the live "
+                                                  "view."),
+                    clients: int = typer.Option(0, min=0, help="Also run with this many "
+                                                "websocket clients of the view (no "
+                                                "renderer).")) -> None:
+    """The mission loop's real-time factor with the live 3D view watched by browsers."""
+    from bench.live_view import run_live_view_bench
+
+    try:
+        counts = tuple(int(v) for v in viewers.split(",") if v.strip())
+    except ValueError:
+        fail(f"--viewers takes counts like 0,5 (got {viewers!r})")
+    try:
+        emit(run_live_view_bench(maps_dir(maps) if maps else None, counts, seconds,
+                                 baseline=baseline, clients=clients), as_json)
+    except (RuntimeError, OSError) as err:
+        fail(str(err))
+
+
 @bench_app.command("llc")
 def bench_llc(quick: QuickOption = False, as_json: JsonOption = False,
               controller: str = typer.Option("llc", help="llc (student) or llc-teacher."),

@@ -11,6 +11,7 @@ events and the mission's end are handed over the same way, in order.
 import logging
 import math
 import threading
+import time
 from collections import deque
 from dataclasses import dataclass
 from typing import Protocol
@@ -158,11 +159,16 @@ class LivePublisher:
             self._thread.join(timeout)
 
     def _run(self) -> None:
-        while not self._stop.wait(self.period):
+        due = time.monotonic()
+        while True:
+            due += self.period  # a fixed cadence, whatever a push takes
+            if self._stop.wait(max(0.0, due - time.monotonic())):
+                return
             try:
                 self.push()
             except Exception:  # the view must never stop following missions
                 log.exception("live view: drawing failed")
+            due = max(due, time.monotonic() - self.period)  # behind: no burst to catch up
 
     def push(self) -> bool:
         """Draw the latest sample (if a new one came), then the announcements; True if a

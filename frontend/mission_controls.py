@@ -126,7 +126,8 @@ class MissionControls:
             self._show_plan(self.draft or mission)
 
     def _show_text(self, mission: Mission | None) -> None:
-        parts = [mission_markdown(mission)] if mission is not None else []
+        parts = [mission_markdown(mission, self._review_url(mission))] \
+            if mission is not None else []
         if self.draft is not None:
             parts.append(draft_markdown(self.draft))
         if not parts:
@@ -142,6 +143,11 @@ class MissionControls:
             state == MissionState.INTERRUPTED
         p.new_mission.disabled = self.draft is None
 
+    def _review_url(self, mission: Mission) -> str:
+        """The service's review page of a mission (where `citynav serve` puts the service)."""
+        settings = self.services.settings
+        return f"http://{settings.host}:{settings.port}/missions/{mission.id}/review"
+
     def _show_plan(self, plan_of: GoalsDraft | Mission | None) -> None:
         """The draft's route and goals, else the mission's."""
         if plan_of is None:
@@ -152,7 +158,7 @@ class MissionControls:
         self.scene.show_goals([(g["x"], g["y"], goal_label(g)) for g in plan_of.goals])
 
 
-def mission_markdown(mission: Mission) -> str:
+def mission_markdown(mission: Mission, review_url: str | None = None) -> str:
     lines = [f"**Mission {mission.id}** ({mission.state.value}), {len(mission.goals)} goal(s):"]
     lines += [f"{k + 1}. {goal_label(g)}" for k, g in enumerate(mission.goals)]
     plan = mission.plan
@@ -161,6 +167,8 @@ def mission_markdown(mission: Mission) -> str:
     reason = mission.summary.get("reason")
     if mission.state in FINAL and reason:
         lines.append(f"  \n{mission.state.value.capitalize()}: {reason}")
+    if mission.state in FINAL and review_url:
+        lines.append(f"  \n[Review the mission]({review_url})")
     return "\n".join(lines)
 
 

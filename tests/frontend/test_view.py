@@ -64,7 +64,10 @@ def test_pause_and_resume_need_a_running_mission(view, services):
     with pytest.raises(InvalidTransition):
         view.pause_mission()
     view._guard(view.resume_mission)  # a refusal is a notification, not a traceback
-    assert view.cancel_mission().state == "cancelled"
+    mission = view.cancel_mission()
+    assert mission.state == "cancelled"
+    assert f"/missions/{mission.id}/review)" in view.panels.mission.content
+    assert view.panels.cancel_mission.disabled
     with pytest.raises(ControlError, match="no mission to pause"):
         view.pause_mission()
 
