@@ -418,8 +418,8 @@ class Localizer:
                   for c in candidates]
         results = []
         best_coarse = [int(i) for i in np.argsort(coarse)[::-1][: cfg.reloc_refine]]
-        for start in [guess, *(candidates[i] for i in best_coarse)]:  # dead reckoning first
-            pose = start
+        for initial in [guess, *(candidates[i] for i in best_coarse)]:  # dead reckoning first
+            pose = initial
             for scale in (4.0, 2.0, 1.0):  # coarse to fine, as register_once
                 pose = self._align(source, pose, scale * cfg.max_correspondence,
                                    scale * cfg.kernel, self.thorough)

@@ -184,3 +184,4 @@ def test_lost_in_a_corridor_relocalizes_across_it_and_keeps_odometry_along_it(co
     assert abs(np.degrees(yaw_of(np.linalg.inv(truth) @ estimate.pose))) < 1.0
     assert estimate.pose[0, 3] == pytest.approx(guess_x, abs=0.02)  # along: odometry
     assert estimate.position_std > 0.0
+    assert isinstance(estimate.ms, float) and estimate.ms > 0.0
