@@ -1,7 +1,7 @@
 """A whole mission followed in a headless chromium, with every other host refused: two goals
 clicked in the 3D view of the default site, **Start mission**, the robot moving in the scene
-(its base frame's pose, as the live view places it from the loop), the end told as a
-notification, then the mission's review page with its plots drawn.
+(its base frame's pose, as the live view places it from the loop), Pause (it stands) and
+Resume, the end told as a notification, then the mission's review page with its plots drawn.
 
 The service runs as `citynav serve` runs it (uvicorn in a thread, the viser view, the mission
 worker), on the repo's default site, missions as fast as the machine allows. The two goals,
@@ -135,6 +135,17 @@ def test_mission_clicked_started_followed_and_reviewed(browser, dashboard):
     assert moved >= 2.0, "the robot's base did not move in the scene"
     assert view.live.estimate.visible
     page.get_by_text("Navigator: planner").wait_for(timeout=20_000)
+
+    # Pause: the robot stands (the loop goes on); Resume: it drives on
+    page.get_by_role("button", name="Pause").click()
+    page.get_by_text(f"Mission {mission_id} (paused)").first.wait_for(timeout=20_000)
+    assert httpx.get(f"{api}/api/missions/{mission_id}").json()["state"] == "paused"
+    page.wait_for_timeout(2000)  # it brakes
+    held = np.array(base.position, dtype=float)
+    page.wait_for_timeout(2000)
+    assert np.linalg.norm(np.array(base.position, dtype=float)[:2] - held[:2]) < 0.3
+    page.get_by_role("button", name="Resume").click()
+    page.get_by_text(f"Mission {mission_id} (running)").first.wait_for(timeout=20_000)
 
     # The end: a notification, the store's final state
     page.get_by_text("Mission succeeded").wait_for(timeout=150_000)
