@@ -12,11 +12,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from app.autonomy.navigator import NavigatorInput, NavigatorOutput, clip_command
+from app.autonomy.people_buffer import PeopleBuffer
 from app.autonomy.traversability import TraversabilityConfig, TraversabilityGrid, assess
 
 LETHAL = 500.0
@@ -28,8 +28,9 @@ class PlannerConfig:
     traversability: TraversabilityConfig = TraversabilityConfig()
     replan_every: int = 2
     """ticks between two searches (5 Hz at the 10 Hz loop)."""
-    people_margin: float = 0.3
-    """m added around the people buffer (lethal): the footprint stays 0.5 m clear of people."""
+    people_margin: float = 0.4
+    """m added around the people buffer (lethal): the footprint's corners (0.57 m from its
+    centre) stay 0.5 m clear of a person, with the detector's noise and 0.1 s of lag."""
     robot_radius: float = 0.33
     """m: the footprint's inscribed radius; closer to an obstacle is lethal."""
     inflation: float = 0.9
@@ -95,10 +96,7 @@ class PlannerNavigator:
 
     def _traversability(self, nav: NavigatorInput) -> TraversabilityGrid:
         emap = nav.elevation
-        people = nav.people.offsets(emap.cell_centers(), nav.t) > 0.0
-        if people.any():
-            margin = int(round(self.config.people_margin / emap.config.resolution))
-            people = ndimage.binary_dilation(people, iterations=margin)
+        people = people_mask(nav.people, emap.cell_centers(), nav.t, self.config.people_margin)
         return assess(emap.height, emap.origin, emap.config.resolution, people,
                       self.config.traversability)
 
@@ -157,6 +155,18 @@ class PlannerNavigator:
         grid = self.grid
         ahead = _points_ahead(track, p, 2.0)
         return any(grid.curb[grid.cell_of(q)] for q in ahead if grid.contains(q))
+
+
+def people_mask(people: PeopleBuffer, centres: np.ndarray, t: float, margin: float
+                ) -> np.ndarray:
+    """Cells within the buffer's radius + `margin` of a person still held by the buffer."""
+    radius = people.config.radius + margin
+    mask = np.zeros(centres.shape[:-1], bool)
+    for track in people.tracks:
+        if people.weight(track, t) > 0.0:
+            mask |= np.hypot(centres[..., 0] - track.xy[0], centres[..., 1] - track.xy[1]) \
+                <= radius
+    return mask
 
 
 def plan_path(grid: TraversabilityGrid, start, goal, cfg: PlannerConfig

@@ -16,6 +16,7 @@ from app.autonomy.planner import (
     PlannerNavigator,
     cell_costs,
     lookahead_point,
+    people_mask,
     plan_path,
     shortcut,
 )
@@ -137,3 +138,17 @@ def test_commands_ramp_up_and_stay_in_the_bounded_action_space():
     for cmd in speeds:
         for value, (lo, hi) in zip(cmd, COMMAND_LIMITS.values(), strict=True):
             assert lo <= value <= hi
+
+
+def test_people_are_lethal_out_to_the_buffer_radius_plus_the_margin_in_every_direction():
+    people = PeopleBuffer()
+    people.update(np.array([[1.0, 0.0]]), stamp=0.0)
+    emap = ElevationMap()
+    mask = people_mask(people, emap.cell_centers(), 0.0, margin=0.4)
+    centres = emap.cell_centers()[mask]
+    distance = np.hypot(centres[:, 0] - 1.0, centres[:, 1])
+    assert distance.max() <= 0.9 and distance.max() > 0.85  # 0.5 m buffer + 0.4 m
+    # round, not a diamond: the cell 0.8 m off diagonally is inside
+    i, j = np.floor((np.array([1.0 + 0.56, 0.56]) - emap.origin) / 0.05).astype(int)
+    assert mask[i, j]
+    assert not people_mask(people, emap.cell_centers(), 10.0, margin=0.4).any()  # faded
