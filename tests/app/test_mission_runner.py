@@ -54,7 +54,8 @@ def test_a_two_goal_mission_end_to_end_headless():
 
 
 class PutRoadblock:
-    """At `t`, a 10 m fence across the edge 62 -> 59, halfway along it."""
+    """At `t`, a 12 m fence across the edge 62 -> 59, halfway along it (no way round it within
+    the 8 m local map)."""
 
     def __init__(self, t: float):
         self.t, self.placed = t, False
@@ -77,7 +78,7 @@ def test_a_fence_on_the_planned_edge_closes_it_and_the_goal_is_reached_around(se
     graph = load_graph(site.graph_path)
     runner = setup.runner(site, graph, [MissionGoal(FOUNTAIN, "Plaza fountain")], "planner",
                           (PutRoadblock(1.0),),
-                          RunnerConfig(roadblocks=(Roadblock(length=10.0),)))
+                          RunnerConfig(roadblocks=(Roadblock(length=12.0),)))
     result = runner.run()
     assert result.state == "succeeded", result.reason
     assert result.replans >= 1
