@@ -35,6 +35,8 @@ _WORLD_ONLY = np.array([1, 0, 0, 0, 0, 0], dtype=np.uint8)
 # 10 ms (2 cm at 2 m/s) while each mj_multiRay call, whose set-up cost grows with the number
 # of geoms, covers 36 deg of the sweep.
 LIDAR_STEP_DIVIDER = 4
+# People move at 100 Hz (1.4 cm per move at a walk): every physics step cost a ray per person.
+PEOPLE_STEP_DIVIDER = 4
 # Walkable surfaces of a site lie below this height of its map frame; roofs and canopies above.
 GROUND_PROBE_HEIGHT = 3.5
 SOLVER_ITERATIONS = 4
@@ -205,9 +207,11 @@ class World:
         done = []
         a = idx.base_qpos_adr
         for _ in range(nstep):
-            if self.people_give_way:
-                self.pedestrians.give_way(data.qpos[a:a + 2], data.time, rc.PHYSICS_DT)
-            self.pedestrians.update(model, data)
+            if self._physics_steps % PEOPLE_STEP_DIVIDER == 0:
+                if self.people_give_way:
+                    self.pedestrians.give_way(data.qpos[a:a + 2], data.time,
+                                              PEOPLE_STEP_DIVIDER * rc.PHYSICS_DT)
+                self.pedestrians.update(model, data)
             q = data.qpos[idx.qpos_adr][None]
             qd = data.qvel[idx.dof_adr][None]
             data.ctrl[idx.actuator_ids] = self.actuators.motor_torques(q, qd)[0]
