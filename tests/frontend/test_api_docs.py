@@ -2,7 +2,6 @@
 draw the service's operations from assets the service serves itself, and no request leaves
 the machine (every request to another host is recorded and refused)."""
 
-import shutil
 import threading
 import time
 from urllib.parse import urlsplit
@@ -33,18 +32,6 @@ def api_url(tmp_path_factory):
     yield f"http://127.0.0.1:{port}"
     server.should_exit = True
     thread.join(timeout=10)
-
-
-@pytest.fixture(scope="module")
-def browser():
-    executable = shutil.which("chromium")
-    if executable is None:
-        pytest.skip("chromium is not installed (apt-get install chromium)")
-    with playwright_api.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=executable, headless=True, args=[
-            "--no-sandbox", "--disable-gpu", "--disable-background-networking"])
-        yield browser
-        browser.close()
 
 
 class OfflinePage:

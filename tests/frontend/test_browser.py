@@ -11,7 +11,6 @@ seconds of CPU per page in software, is left off.
 
 import io
 import math
-import shutil
 import threading
 import time
 
@@ -97,18 +96,6 @@ def dashboard(tmp_path):
     board = Dashboard(tmp_path)
     yield board
     board.close()
-
-
-@pytest.fixture(scope="module")
-def browser():
-    executable = shutil.which("chromium")
-    if executable is None:
-        pytest.skip("chromium is not installed (apt-get install chromium)")
-    with playwright_api.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=executable, headless=True, args=[
-            "--no-sandbox", "--disable-gpu", "--disable-background-networking"])
-        yield browser
-        browser.close()
 
 
 def open_view(browser, dashboard):

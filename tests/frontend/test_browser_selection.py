@@ -7,10 +7,10 @@ The dashboard, camera and pixel helpers are those of tests/frontend/test_browser
 import pytest
 
 from frontend.scene import NODE_LIFT
-from tests.frontend.test_browser import VIEWPORT, browser, dashboard, open_view, to_pixel
+from tests.frontend.test_browser import VIEWPORT, dashboard, open_view, to_pixel
 
 pytestmark = pytest.mark.browser
-__all__ = ["browser", "dashboard"]  # fixtures used here
+__all__ = ["dashboard"]  # a fixture used here (`browser` is conftest's)
 
 
 def test_each_browser_has_its_own_selection(browser, dashboard):

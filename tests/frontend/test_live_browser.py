@@ -9,7 +9,6 @@ Plaza fountain (node 59) and node 61 west of it, are 23 m of route from the spaw
 """
 
 import math
-import shutil
 import threading
 import time
 from pathlib import Path
@@ -75,18 +74,6 @@ def dashboard(tmp_path):
     thread.join(timeout=10)
     view.stop()
     services.close()
-
-
-@pytest.fixture
-def browser():
-    executable = shutil.which("chromium")
-    if executable is None:
-        pytest.skip("chromium is not installed (apt-get install chromium)")
-    with playwright_api.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=executable, headless=True, args=[
-            "--no-sandbox", "--disable-gpu", "--disable-background-networking"])
-        yield browser
-        browser.close()
 
 
 def test_mission_clicked_started_followed_and_reviewed(browser, dashboard):

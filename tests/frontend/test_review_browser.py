@@ -3,7 +3,6 @@ plots are drawn (plotly's .main-svg in each container) from scripts the service 
 home page follows a mission's state as it changes. Telemetry is put in the store directly (no
 simulation)."""
 
-import shutil
 import threading
 import time
 from urllib.parse import urlsplit
@@ -40,18 +39,6 @@ def service(tmp_path_factory):
     yield f"http://127.0.0.1:{port}", app.state.services.store
     server.should_exit = True
     thread.join(timeout=10)
-
-
-@pytest.fixture(scope="module")
-def browser():
-    executable = shutil.which("chromium")
-    if executable is None:
-        pytest.skip("chromium is not installed (apt-get install chromium)")
-    with playwright_api.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=executable, headless=True, args=[
-            "--no-sandbox", "--disable-gpu", "--disable-background-networking"])
-        yield browser
-        browser.close()
 
 
 class OfflinePage:
