@@ -40,16 +40,7 @@ class BodySizeLimit:
                 return
             if not message.get("more_body", False):
                 break
-        replayed = False
-
-        async def replay() -> Message:
-            nonlocal replayed
-            if replayed:
-                return await receive()
-            replayed = True
-            return {"type": "http.request", "body": bytes(body), "more_body": False}
-
-        await self.app(scope, replay, send)
+        await self.app(scope, replaying(body, receive), send)
 
     async def _refuse(self, send: Send) -> None:
         await _send_json(send, 413, {"detail": f"request body larger than {self.max_bytes} "
@@ -89,16 +80,21 @@ class FiniteJson:
             await _send_json(send, 422, {"detail": [{
                 "type": "json_invalid", "loc": ["body"], "msg": problem, "input": None}]})
             return
-        replayed = False
+        await self.app(scope, replaying(body, receive), send)
 
-        async def replay() -> Message:
-            nonlocal replayed
-            if replayed:
-                return await receive()
-            replayed = True
-            return {"type": "http.request", "body": bytes(body), "more_body": False}
 
-        await self.app(scope, replay, send)
+def replaying(body: bytes | bytearray, receive: Receive) -> Receive:
+    """A `receive` that hands the app the body already read, whole, then reads on."""
+    replayed = False
+
+    async def replay() -> Message:
+        nonlocal replayed
+        if replayed:
+            return await receive()
+        replayed = True
+        return {"type": "http.request", "body": bytes(body), "more_body": False}
+
+    return replay
 
 
 class _NotFinite(ValueError):

@@ -2,15 +2,12 @@
 draw the service's operations from assets the service serves itself, and no request leaves
 the machine (every request to another host is recorded and refused)."""
 
-import threading
-import time
 from urllib.parse import urlsplit
 
 import pytest
-import uvicorn
 
 from app.main import create_app
-from tests.navsite import free_port, service_settings
+from tests.navsite import service_settings, serving
 
 pytestmark = pytest.mark.browser
 playwright_api = pytest.importorskip("playwright.sync_api")
@@ -20,18 +17,9 @@ LOCAL_HOSTS = {"127.0.0.1", "localhost"}
 
 @pytest.fixture(scope="module")
 def api_url(tmp_path_factory):
-    port = free_port()
     app = create_app(service_settings(tmp_path_factory.mktemp("docs")))
-    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port,
-                                           log_level="warning"))
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    deadline = time.time() + 20
-    while not server.started and time.time() < deadline:
-        time.sleep(0.05)
-    yield f"http://127.0.0.1:{port}"
-    server.should_exit = True
-    thread.join(timeout=10)
+    with serving(app) as url:
+        yield url
 
 
 class OfflinePage:

@@ -9,7 +9,6 @@ Plaza fountain (node 59) and node 61 west of it, are 23 m of route from the spaw
 """
 
 import math
-import threading
 import time
 from pathlib import Path
 from urllib.parse import urlsplit
@@ -17,7 +16,6 @@ from urllib.parse import urlsplit
 import httpx
 import numpy as np
 import pytest
-import uvicorn
 
 from app.api.routes.review import PLOTS
 from app.main import create_app
@@ -25,7 +23,7 @@ from app.mission_states import FINAL
 from app.services import Services
 from app.settings import Settings
 from frontend.view import DashboardView
-from tests.navsite import free_port
+from tests.navsite import free_port, serving
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
 playwright_api = pytest.importorskip("playwright.sync_api")
@@ -60,18 +58,9 @@ def dashboard(tmp_path):
     services = Services.create(Settings(maps=REPO_MAPS, data_dir=tmp_path, run_missions=True,
                                         realtime_missions=False, _env_file=None))
     view = DashboardView(services, "default", port=free_port(), environment_map=False)
-    port = free_port()
-    server = uvicorn.Server(uvicorn.Config(create_app(services=services), host="127.0.0.1",
-                                           port=port, log_level="warning"))
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    services.start()
-    deadline = time.time() + 20
-    while not server.started and time.time() < deadline:
-        time.sleep(0.05)
-    yield view, f"http://127.0.0.1:{port}"
-    server.should_exit = True
-    thread.join(timeout=10)
+    with serving(create_app(services=services)) as url:
+        services.start()
+        yield view, url
     view.stop()
     services.close()
 

@@ -3,19 +3,16 @@ plots are drawn (plotly's .main-svg in each container) from scripts the service 
 home page follows a mission's state as it changes. Telemetry is put in the store directly (no
 simulation)."""
 
-import threading
-import time
 from urllib.parse import urlsplit
 
 import pytest
-import uvicorn
 
 from app.api.routes.review import PLOTS
 from app.autonomy.telemetry import COLUMNS
 from app.main import create_app
 from app.mission_states import MissionState
 from tests.app.telemetry_sample import EVENTS, drive_rows
-from tests.navsite import free_port, service_settings
+from tests.navsite import service_settings, serving
 
 pytestmark = pytest.mark.browser
 playwright_api = pytest.importorskip("playwright.sync_api")
@@ -27,18 +24,9 @@ GOAL = {"node": 3, "x": 10.0, "y": 10.0, "snap_m": 0.0, "name": "Cafe Corner",
 
 @pytest.fixture(scope="module")
 def service(tmp_path_factory):
-    port = free_port()
     app = create_app(service_settings(tmp_path_factory.mktemp("review")))
-    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port,
-                                           log_level="warning"))
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    deadline = time.time() + 20
-    while not server.started and time.time() < deadline:
-        time.sleep(0.05)
-    yield f"http://127.0.0.1:{port}", app.state.services.store
-    server.should_exit = True
-    thread.join(timeout=10)
+    with serving(app) as url:
+        yield url, app.state.services.store
 
 
 class OfflinePage:
