@@ -15,7 +15,7 @@ from rsl_rl.env import VecEnv
 from tensordict import TensorDict
 
 from policies.llc import layout, observe
-from policies.llc.training import rewards
+from policies.llc.training import stepping
 from policies.llc.training.curriculum import TerrainCurriculum
 from policies.llc.training.recipe import LLCEnvConfig
 from policies.llc.training.terrain import (
@@ -28,7 +28,6 @@ from policies.llc.training.terrain import (
     Terrain,
 )
 from policies.llc.training.told import TOLD_TEACHER_GROUP, told_observation
-from sim import metrics
 from sim.actuators import NUM_LEG, ActuatorModel
 from sim.robot import constants as rc
 from sim.robot import robot_xml_path
@@ -66,7 +65,7 @@ STAIRS_COLUMNS = tuple(TYPES.index(t) for t in STAIRS_TYPES)
 SUCCESS_FILTER = 0.2  # weight of a new velocity sample in the filtered velocity (50 Hz)
 
 
-class LLCEnv(VecEnv):
+class LLCEnv(VecEnv, stepping.LLCStepping):
     """Vectorized locomotion training environment (rsl-rl-lib VecEnv)."""
 
     def __init__(self, cfg: LLCEnvConfig | None = None):
@@ -91,10 +90,7 @@ class LLCEnv(VecEnv):
         self.body_mass = b.expand("body_mass")
         self.nominal_base_mass = float(self.model.body_mass[self.index.base_body])
         self.world_geoms = np.flatnonzero(self.model.geom_bodyid == 0)
-        knees = [rc.LEG_JOINTS.index(f"{leg}_KFE") for leg in rc.LEGS]
-        self.knee_columns = np.array(knees)
-        self.knee_threshold = np.array([-c.knee_threshold if leg[1] == "F" else c.knee_threshold
-                                        for leg in rc.LEGS])
+        self.knee_columns, self.knee_threshold = stepping.knee_limits(c.knee_threshold)
         self.actuators = ActuatorModel(c.num_envs)
         self.curriculum = TerrainCurriculum(len(TYPES), LEVELS, c.curriculum, c.seed,
                                             STAIRS_COLUMNS)
@@ -142,28 +138,7 @@ class LLCEnv(VecEnv):
         new_legs, new_wheels = layout.actions_to_targets(self.actions, self.commands,
                                                          self.phase, c.gait_lateral_lift)
         self.phase = layout.advance_phase(self.phase)  # observed with the next step's targets
-        tau_sq = np.zeros(n)
-        self.positive_power[:] = 0.0
-        self.wheel_circulation[:] = 0.0
-        self.leg_power[:] = 0.0
-        for k in range(self.substeps):
-            # the previous targets hold until each robot's command latency has passed
-            fresh = (k >= self.latency)[:, None]
-            self.actuators.set_targets(np.where(fresh, new_legs, self.leg_targets),
-                                       np.where(fresh, new_wheels, self.wheel_targets))
-            q, qd = self.qpos[:, idx.qpos_adr], self.qvel[:, idx.dof_adr]
-            tau = self.actuators.motor_torques(q, qd)
-            self.ctrl[:, idx.actuator_ids] = tau
-            self.qfrc_applied[:, idx.dof_adr] = self.actuators.friction_torques(qd)
-            self.batch.step(nstep=1)
-            tau_sq += np.sum(tau**2, axis=1) / self.substeps
-            self.positive_power += metrics.positive_power(tau, qd) / self.substeps
-            self.wheel_circulation -= rewards.wheel_power_circulation(
-                tau[:, NUM_LEG:], qd[:, NUM_LEG:]) / self.substeps
-            self.leg_power += metrics.positive_power(tau[:, :NUM_LEG],
-                                                     qd[:, :NUM_LEG]) / self.substeps
-        self.leg_targets_2, self.leg_targets_1 = self.leg_targets_1, self.leg_targets
-        self.leg_targets, self.wheel_targets = new_legs, new_wheels
+        tau_sq = self._apply_targets(new_legs, new_wheels)
         self.episode_length_buf += 1
         self.scored_steps += 1
 
@@ -210,35 +185,9 @@ class LLCEnv(VecEnv):
         return s
 
     def _rewards(self, s: dict, tau_sq: np.ndarray) -> tuple[np.ndarray, dict]:
-        idx, scales = self.index, self.cfg.rewards
-        qd_legs = self.qvel[:, idx.dof_adr[:NUM_LEG]]
-        q_legs = self.qpos[:, idx.qpos_adr[:NUM_LEG]]
         rollable = self.rollable_types[self.tile[0]]
-        prior_stepping = layout.stepping_fraction(self.commands)
-        terms = {
-            "lin_vel_tracking": rewards.lin_vel_tracking(s["v"][:, :2], self.commands[:, :2]),
-            "lin_vel_error": rewards.lin_vel_error(s["v"][:, :2], self.commands[:, :2]),
-            "ang_vel_tracking": rewards.ang_vel_tracking(s["omega"][:, 2], self.commands[:, 2]),
-            "base_motion": rewards.base_motion(s["v"][:, 2], s["omega"][:, 0], s["omega"][:, 1]),
-            "orientation": rewards.orientation(s["rot"][:, 2, 2]),
-            "base_height": rewards.base_height(s["height"]),
-            "torque": -tau_sq,
-            "wheel_power_circulation": -self.wheel_circulation * rollable,
-            "joint_motion": rewards.joint_motion(qd_legs, (qd_legs - self.qd_legs_prev)
-                                                 / rc.LLC_DT),
-            "action_smoothness": rewards.action_smoothness(self.leg_targets, self.leg_targets_1,
-                                                           self.leg_targets_2),
-            "joint_constraint": rewards.joint_constraint(q_legs[:, self.knee_columns],
-                                                         self.knee_threshold),
-            "body_contact": rewards.body_contact(s["other_contact"]),
-            "unprompted_stepping": rewards.unprompted_stepping(
-                s["wheel_contact"], prior_stepping, rollable),
-            "wheel_split": rewards.wheel_split(self.wheel_targets, s["wheel_contact"], rollable),
-            "idle_leg_power": rewards.idle_leg_power(self.leg_power, prior_stepping, rollable),
-            "survival": rewards.survival(self.num_envs),
-        }
-        weighted = {k: getattr(scales, k) * v for k, v in terms.items()}
-        return sum(weighted.values()), weighted
+        return stepping.weighted_terms(self._reward_terms(s, tau_sq, rollable),
+                                       self.cfg.rewards)
 
     def _success(self, s: dict) -> np.ndarray:
         """nu: 1 where the velocity tracking error is below 20 % of the command (or 0.1 m/s).
@@ -252,7 +201,7 @@ class LLCEnv(VecEnv):
         return (err < np.maximum(0.2 * np.linalg.norm(cmd, axis=1), 0.1)).astype(float)
 
     def _observations(self) -> TensorDict:
-        idx, noise, rng, n = self.index, self.cfg.noise, self.rng, self.num_envs
+        noise, n = self.cfg.noise, self.num_envs
         s = self._state()
         xpos = self.batch.bind("xpos")
         heights = observe.height_scan(self.qpos, xpos, self.rl, s["yaw"], self.terrain.height)
@@ -262,21 +211,7 @@ class LLCEnv(VecEnv):
             self.phase, self.friction[:, self.world_geoms[0], 0], self.actuators.c1[:, 0],
             self.actuators.c2[:, 0])
 
-        def noisy(x, std):
-            return x + rng.normal(0.0, std, x.shape)
-
-        sensordata = self.batch.bind("sensordata")
-        accel = sensordata[:, self.rl.accel_adr:self.rl.accel_adr + 3]
-        gyro = sensordata[:, self.rl.gyro_adr:self.rl.gyro_adr + 3]
-        q, qd = self.qpos[:, idx.qpos_adr], self.qvel[:, idx.dof_adr]
-        joint_noise = np.r_[np.full(NUM_LEG, noise.joint_position), np.zeros(4)]
-        velocity_noise = np.r_[np.full(NUM_LEG, noise.joint_velocity),
-                               np.full(4, noise.wheel_velocity)]
-        offset = self.height_offset[:, None]  # the map's drift: the same under every sample
-        student = observe.student_observation(
-            noisy(accel, noise.accel), noisy(gyro, noise.gyro), noisy(q, joint_noise),
-            noisy(qd, velocity_noise), self.actions, self.commands, self.phase,
-            noisy(heights + offset, noise.heights))
+        student = self._student_observation(heights, noise)
         groups = {"teacher": torch.from_numpy(teacher), "student": torch.from_numpy(student)}
         if self.cfg.actor_told_friction is not None:
             groups[TOLD_TEACHER_GROUP] = torch.from_numpy(
