@@ -61,6 +61,29 @@ def bench_mission(maps: MapsOption = None, quick: QuickOption = False,
         fail(str(err))
 
 
+@bench_app.command("spl")
+def bench_spl(quick: QuickOption = False, as_json: JsonOption = False,
+              navigator: str = typer.Option("hlc", help="Navigator: hlc or planner."),
+              episodes: int | None = typer.Option(
+                  None, min=1, help="Held-out episodes (default 200; --quick: 8)."),
+              ablation: str | None = typer.Option(
+                  None, help="HLC ablation: memoryless (position buffer zeroed)."),
+              ray_address: str | None = typer.Option(
+                  None, "--ray-address", help="Run the worlds as tasks on this Ray cluster "
+                  "(needs `pip install ray`); default: local processes."),
+              workers: int | None = typer.Option(
+                  None, min=1, help="Local processes (default: one per CPU).")) -> None:
+    """SPL and success rate (5-10 m, 10-20 m paths) on held-out generated worlds, in full
+    simulation with the committed LLC; for the HLC also in its surrogate."""
+    from bench.spl import SplBenchError, run_spl_bench
+    from policies.checkpoints import CheckpointError
+
+    try:
+        emit(run_spl_bench(navigator, episodes, quick, ablation, ray_address, workers), as_json)
+    except (SplBenchError, CheckpointError) as err:
+        fail(str(err))
+
+
 @bench_app.command("api")
 def bench_api(maps: MapsOption = None, as_json: JsonOption = False,
               seconds: float = typer.Option(30.0, min=1.0, help="How long to poll."),
