@@ -3,7 +3,7 @@
 Each robot has its own k box slots (a random number of them active per episode), placed on
 open ground 3-8 m away from it, so none starts within the robot's 1.5 m surroundings. Boxes
 move straight toward their robot at their own speed and stop where their footprint would
-leave open ground (they slide along a wall when one axis is still free), or on reaching it.
+leave open ground (then slide along the wall, x or y alone), and on reaching it.
 In MuJoCo they are mocap bodies that only the robot collides with; the height the HLC sees
 is max(world.height, tops).
 """
@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
+from scipy.ndimage import distance_transform_cdt
 
 from sim.robot import constants as rc
 from sim.wfc_world import FLOOR0, HEIGHT_RESOLUTION, GeneratedWorld
@@ -35,10 +36,10 @@ class MovingBoxes:
     height: np.ndarray  # (n, k) m, top above the ground
     speed: np.ndarray  # (n, k) m/s
     active: np.ndarray  # (n, k) bool
-    # open ground (height grid of the world the boxes live in) that limits their motion;
-    # None moves them freely
-    free: np.ndarray | None = field(default=None, repr=False)
-    origin: np.ndarray | None = None  # (2,) map position of free[0, 0]'s corner
+    # on the world's height grid (None: boxes move freely): the largest half side of a
+    # square footprint centred in each sample that stays on open ground
+    clearance: np.ndarray | None = field(default=None, repr=False)
+    origin: np.ndarray | None = None  # (2,) map position of clearance[0, 0]'s corner
     resolution: float = HEIGHT_RESOLUTION
 
     @classmethod
@@ -54,9 +55,8 @@ class MovingBoxes:
         robot_xy = np.asarray(robot_xy, float).reshape(-1, 2)
         n = len(robot_xy)
         boxes = cls.empty(n, max_boxes)
-        boxes.free = world.heights <= OPEN_GROUND
+        boxes.clearance = open_ground_clearance(world.heights)
         boxes.origin = np.asarray(world.origin, float)
-        boxes.resolution = HEIGHT_RESOLUTION
         count = rng.integers(0, max_boxes + 1, n)
         for r in range(n):
             for slot in range(count[r]):
@@ -74,17 +74,15 @@ class MovingBoxes:
         return boxes
 
     def _fits(self, centers: np.ndarray, half: np.ndarray) -> np.ndarray:
-        """(m,) bool: the footprints (centres (m, 2), half sides (m,)) stand on open ground,
-        checked at their corners, edge midpoints and centre."""
-        if self.free is None:
+        """(m,) bool: the square footprints (centres (m, 2), half sides (m,)) stand on open
+        ground."""
+        if self.clearance is None:
             return np.ones(len(centers), bool)
-        probe = np.array([[sx, sy] for sx in (-1, 0, 1) for sy in (-1, 0, 1)], float)
-        pts = centers[:, None] + probe[None] * half[:, None, None]
-        cell = np.floor((pts - self.origin) / self.resolution).astype(int)
-        nx_, ny_ = self.free.shape
+        cell = np.floor((centers - self.origin) / self.resolution).astype(int)
+        nx_, ny_ = self.clearance.shape
         inside = ((cell >= 0) & (cell < [nx_, ny_])).all(axis=-1)
         c = np.clip(cell, 0, [nx_ - 1, ny_ - 1])
-        return (inside & self.free[c[..., 0], c[..., 1]]).all(axis=-1)
+        return inside & (self.clearance[c[:, 0], c[:, 1]] >= half)
 
     def advance(self, robot_xy: np.ndarray, dt: float) -> None:
         """Move every active box toward its robot by speed * dt (not past it)."""
@@ -92,24 +90,40 @@ class MovingBoxes:
         dist = np.linalg.norm(delta, axis=-1)
         step = np.minimum(self.speed * dt, dist) * self.active
         move = delta * (step / np.maximum(dist, 1e-9))[..., None]
-        if self.free is None:
+        if self.clearance is None:
             self.centers += move
             return
-        flat_c = self.centers.reshape(-1, 2)
-        flat_m = move.reshape(-1, 2)
+        # the full step; else, blocked, the same distance along x or along y alone (sliding
+        # along a wall toward the robot); else stay
+        flat_d = delta.reshape(-1, 2)
+        flat_s = step.ravel()[:, None]
+        along_x = np.stack([np.sign(flat_d[:, 0]), np.zeros(len(flat_d))], -1) * np.minimum(
+            flat_s, np.abs(flat_d[:, :1]))
+        along_y = np.stack([np.zeros(len(flat_d)), np.sign(flat_d[:, 1])], -1) * np.minimum(
+            flat_s, np.abs(flat_d[:, 1:]))
+        centers = self.centers.reshape(-1, 2).copy()
         half = self.half_size.ravel()
-        # the full step, else only its x or only its y part (sliding along a wall), else stay
-        for m in (flat_m, flat_m * [1, 0], flat_m * [0, 1]):
-            ok = self._fits(flat_c + m, half) & (np.abs(flat_m).sum(axis=-1) > 0)
-            flat_c[ok] += m[ok]
-            flat_m[ok] = 0.0
-        self.centers = flat_c.reshape(self.centers.shape)
+        pending = step.ravel() > 0
+        for m in (move.reshape(-1, 2), along_x, along_y):
+            ok = pending & self._fits(centers + m, half)
+            centers[ok] += m[ok]
+            pending &= ~ok
+        self.centers = centers.reshape(self.centers.shape)
 
     def tops(self, xy: np.ndarray) -> np.ndarray:
         """(n, m) the highest active box top over points xy (n, m, 2), 0 where none."""
         d = np.abs(np.asarray(xy, float)[:, :, None, :] - self.centers[:, None])  # (n, m, k, 2)
         inside = (d <= self.half_size[:, None, :, None]).all(axis=-1) & self.active[:, None]
         return np.where(inside, self.height[:, None], 0.0).max(axis=-1, initial=0.0)
+
+
+def open_ground_clearance(heights: np.ndarray, resolution: float = HEIGHT_RESOLUTION
+                          ) -> np.ndarray:
+    """Per height grid sample, the half side (m) of the largest square centred anywhere in it
+    that covers no sample above OPEN_GROUND: a blocked sample d samples away (chessboard) is
+    at least (d - 1/2) samples from any point of this one, and its own half sample nearer."""
+    d = distance_transform_cdt(heights <= OPEN_GROUND, metric="chessboard")
+    return np.maximum(d - 1, 0) * resolution
 
 
 def add_moving_boxes(spec: mujoco.MjSpec, k: int = MAX_BOXES) -> None:

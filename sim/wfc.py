@@ -75,8 +75,8 @@ def violations(grid: np.ndarray, rules: TileRules) -> list[tuple[tuple[int, int]
     for i in range(n):
         for j in range(m):
             for d, (di, dj) in enumerate(DIRECTIONS):
-                k, l = i + di, j + dj
-                if 0 <= k < n and 0 <= l < m and not rules.allowed[d, g[i, j], g[k, l]]:
+                k, q = i + di, j + dj
+                if 0 <= k < n and 0 <= q < m and not rules.allowed[d, g[i, j], g[k, q]]:
                     bad.append(((i, j), d))
     return bad
 
@@ -123,15 +123,15 @@ def _try_collapse(rules: TileRules, shape: tuple[int, int], rng: np.random.Gener
         while stack:
             i, j = stack.pop()
             for d, (di, dj) in enumerate(DIRECTIONS):
-                k, l = i + di, j + dj
-                if not (0 <= k < n and 0 <= l < m):
+                k, q = i + di, j + dj
+                if not (0 <= k < n and 0 <= q < m):
                     continue
-                reduced = wave[k][l] & rules.support(d, wave[i][j])
-                if reduced != wave[k][l]:
+                reduced = wave[k][q] & rules.support(d, wave[i][j])
+                if reduced != wave[k][q]:
                     if reduced == 0:
                         return False
-                    set_cell(k, l, reduced)
-                    stack.append((k, l))
+                    set_cell(k, q, reduced)
+                    stack.append((k, q))
         return True
 
     for i in range(n):

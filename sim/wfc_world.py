@@ -21,7 +21,7 @@ import networkx as nx
 import numpy as np
 
 from sim.robot import constants as rc
-from sim.wfc import DIRECTIONS, TileRules, collapse, learn_rules
+from sim.wfc import TileRules, collapse, learn_rules
 
 TILE_SIZE = 2.0  # m
 LEVEL_HEIGHT = 0.45  # m, above the LLC's 0.40 m step-down and 0.167 m step-up
@@ -41,6 +41,8 @@ EDGE_SAMPLE = 0.05  # m
 MAX_EDGE_STEP = 0.1  # m, largest height change between neighbouring samples (risers only)
 EDGE_CLEARANCE = 0.5  # m to each side of the line at the line's own height
 CLEARANCE_TOLERANCE = 0.1  # m
+MIN_CONNECTED = 0.5  # share of the walkable tiles the largest graph component must hold
+REGENERATE_TRIES = 10
 
 NAMES = ("floor0", "floor1", "wall", "obstacle", "stairs_px", "stairs_nx", "stairs_py",
          "stairs_ny")
@@ -55,46 +57,103 @@ WALKABLE_LEVEL = {FLOOR0: 0, FLOOR1: 1}  # floor tiles and their level (stairs j
 # to the ground (the LLC cannot step down 0.45 m: there is no edge across them).
 EXAMPLES = (
     """
-    ############
-    #....#.....#
-    #.o..#..o..#
-    #..........#
-    #....#.....#
-    ##.###.#####
-    #.....o....#
-    #.####.###.#
-    #.#......#.#
-    #.#..o...#.#
-    #..........#
-    ############
+    ......#.....
+    ..o...#..o..
+    ......#.....
+    ............
+    ......#.....
+    ###.###.####
+    ........o...
+    .####.####..
+    .#........#.
+    .#..o.....#.
+    .#........#.
+    ............
     """,
     """
-    ############
-    #.....#::::#
-    #..o..#::::#
-    #.....>::::#
-    #.....>::::#
-    #.....#::::#
-    #..#..#....#
-    #..#.......#
-    #..o...##..#
-    #......##o.#
-    #..........#
-    ############
+    ............
+    ..o......o..
+    ............
+    ##vvvvvvvv##
+    ::::::::::::
+    ::::::#:::::
+    ::::::::::::
+    #^^^^###^^^^
+    ............
+    ....o.......
+    ............
+    ............
     """,
     """
-    ##############
-    #...#::::::<.#
-    #.o.#:####:#.#
-    #...>:#..#:#.#
-    #...#:#o.#:..#
-    #.....#..#::.#
-    ###.###..##^##
-    #............#
-    #.o..####..o.#
-    #....#..#....#
-    #....#..o....#
-    ##############
+    ............
+    ...#vvvv#...
+    ...>::::<...
+    ...>::::<...
+    ...>::::<...
+    ...#^^^^#...
+    ............
+    .o......o...
+    ............
+    .....##.....
+    .....##...o.
+    ............
+    """,
+    """
+    ..#.....#....
+    ..#..o..#....
+    ..#.....#.o..
+    ..###.###....
+    .............
+    ##.######v###
+    ...#:::::::#.
+    .o.#:#####:#.
+    ...#:#...#:<.
+    ...>:#.o.#:#.
+    ...#:#...#:#.
+    ...#^#...#^#.
+    .............
+    """,
+    """
+    ::::::::::::
+    ::::::::::::
+    ::##^^####::
+    ::#......#::
+    ::#..o...>::
+    ::#......#::
+    ::########::
+    ::::::::::::
+    :::##:::::::
+    :::##:::##::
+    ::::::::##::
+    ::::::::::::
+    """,
+    """
+    ::::::::::::
+    ::::::::::::
+    ##^^^^##^^##
+    ............
+    ....o.......
+    ##vv####vv##
+    ::::::::::::
+    ::::::::::::
+    ####^^^^####
+    ............
+    .o.....o....
+    ............
+    """,
+    """
+    ::::::<.....
+    ::::::<..o..
+    ::::::<.....
+    ::::::#.....
+    ::::::<.....
+    ::::::<.....
+    #^^^^##.....
+    .........o..
+    ..o.........
+    ....#vvvvvvv
+    ....>:::::::
+    ....>:::::::
     """,
 )
 
@@ -159,10 +218,28 @@ class GeneratedWorld:
 
     @classmethod
     def generate(cls, seed: int, size: int = 10) -> "GeneratedWorld":
+        """A size x size tile world, the same for the same seed. Collapses again (same random
+        stream) while the largest graph component holds under MIN_CONNECTED of the walkable
+        tiles, so few worlds are a scatter of unconnected rooms."""
         rng = np.random.default_rng(seed)
-        tiles = collapse(RULES, (size, size), rng, boundary=WALL)
+        for _ in range(REGENERATE_TRIES):
+            world = cls.from_tiles(collapse(RULES, (size, size), rng, boundary=WALL), seed, rng)
+            largest = max((len(c) for c in nx.connected_components(world.graph)), default=0)
+            if largest >= MIN_CONNECTED * world.graph.number_of_nodes():
+                break
+        return world
+
+    @classmethod
+    def from_tiles(cls, tiles: np.ndarray, seed: int = 0,
+                   rng: np.random.Generator | None = None) -> "GeneratedWorld":
+        """The world of a given (n, n) tile grid (a drawn map: from_text); rng places the
+        obstacle boxes (default: seeded by seed)."""
+        tiles = np.asarray(tiles, int)
+        if tiles.ndim != 2 or tiles.shape[0] != tiles.shape[1]:
+            raise ValueError(f"tiles must be a square grid, not {tiles.shape}")
+        rng = np.random.default_rng(seed) if rng is None else rng
         boxes = _boxes(tiles, rng)
-        heights, origin = _rasterize(boxes, size)
+        heights, origin = _rasterize(boxes, tiles.shape[0])
         world = cls(seed=seed, tiles=tiles, names=NAMES, heights=heights, origin=origin,
                     graph=nx.Graph(), boxes=boxes)
         world.graph = _graph(world)
