@@ -53,8 +53,11 @@ WALKABLE_LEVEL = {FLOOR0: 0, FLOOR1: 1}  # floor tiles and their level (stairs j
 
 # Hand-drawn examples. Corridors, rooms with doors, detours around walls, narrow passages past
 # obstacles; platforms (':') reached by stairs whose foot is ground, whose top is platform and
-# whose sides are wall or more of the same stairs (a wide flight), and platform edges that drop
-# to the ground (the LLC cannot step down 0.45 m: there is no edge across them).
+# whose sides are wall or more of the same stairs (a wide flight); platforms meet the ground
+# nowhere else (no drops: with them, generated platforms were mostly islands no stairs reached,
+# 3 % of floor1 tiles reachable against 54 % without). The maps are drawn with walls sparse
+# and flights wide because the collapse under-produces constrained tiles: stairs are 5.8 % of
+# these maps and about 1.3 % of generated tiles.
 EXAMPLES = (
     """
     ......#.....
