@@ -57,7 +57,7 @@ WALKABLE_LEVEL = {FLOOR0: 0, FLOOR1: 1}  # floor tiles and their level (stairs j
 # nowhere else (no drops: with them, generated platforms were mostly islands no stairs reached,
 # 3 % of floor1 tiles reachable against 54 % without). The maps are drawn with walls sparse
 # and flights wide because the collapse under-produces constrained tiles: stairs are 5.8 % of
-# these maps and about 1.3 % of generated tiles.
+# these maps and about 1.5 % of generated tiles.
 EXAMPLES = (
     """
     ......#.....
