@@ -2,7 +2,7 @@
 
 Per axis (v_x, v_y, omega_z) and terrain class ("flat" 0, "rough" 1), one LLC step (0.02 s):
 
-    c   = the command given `delay_steps` calls ago, clipped to [lower, upper]  (saturation)
+    c   = gain x the command given `delay_steps` calls ago, clipped to [lower, upper]
     dv  = (c - v) * (1 - exp(-dt / tau_s))                                    (first-order lag)
     dv  = clip(dv, +-accel_down * dt) where it brakes (v * dv < 0), else +-accel_up * dt
     v  += dv
@@ -47,6 +47,7 @@ class AxisResponse:
     accel_down: float  # limit while |v| shrinks (braking)
     lower: float  # saturation: the command is clipped to [lower, upper]
     upper: float
+    gain: float = 1.0  # steady state over command: the LLC falls short at speed
 
 
 @dataclass
@@ -77,6 +78,7 @@ class LLCResponse:
         self.accel_up, self.accel_down = (_stack(self.params, k)
                                           for k in ("accel_up", "accel_down"))
         self.lower, self.upper = _stack(self.params, "lower"), _stack(self.params, "upper")
+        self.gain = _stack(self.params, "gain")
         n, depth = self.num_robots, int(self.delay.max()) + 1
         self.state = ResponseState(np.zeros((n, 3)), np.zeros((n, depth, 3)))
 
@@ -102,7 +104,7 @@ class LLCResponse:
         s.queue[:, 1:] = s.queue[:, :-1]
         s.queue[:, 0] = commands
         delayed = np.take_along_axis(s.queue, self.delay[cls][:, None, :], axis=1)[:, 0]
-        target = np.clip(delayed, self.lower[cls], self.upper[cls])
+        target = np.clip(self.gain[cls] * delayed, self.lower[cls], self.upper[cls])
         dv = (target - s.velocity) * -np.expm1(-dt / self.tau[cls])
         limit = np.where(s.velocity * dv < 0, self.accel_down[cls], self.accel_up[cls]) * dt
         s.velocity += np.clip(dv, -limit, limit)
@@ -147,14 +149,19 @@ class LLCResponse:
     @classmethod
     def fit(cls, recording: dict, metadata: dict | None = None) -> "LLCResponse":
         """Fit every class and axis to recordings: {class name: identify.Recording}."""
-        params, figures = {}, {}
+        params, figures, biases = {}, {}, {}
         for c in CLASSES:
             rec = recording[c]
             fitted = [fit_axis(rec.commands[..., i], rec.velocity[..., i], rec.valid,
                                rec.start, AXIS_GRIDS[axis]) for i, axis in enumerate(AXES)]
             params[c] = tuple(p for p, _ in fitted)
-            figures[c] = {axis: rmse for axis, (_, rmse) in zip(AXES, fitted, strict=True)}
-        return cls(params, 1, {**(metadata or {}), "fit_rmse": figures})
+            figures[c] = {axis: round(rmse, 4) for axis, (_, rmse) in zip(AXES, fitted,
+                                                                          strict=True)}
+            biases[c] = {axis: robot_bias_std(rec.commands[..., i], rec.velocity[..., i],
+                                              rec.valid, rec.start, p)
+                         for i, (axis, (p, _)) in enumerate(zip(AXES, fitted, strict=True))}
+        return cls(params, 1, {**(metadata or {}), "fit_rmse": figures,
+                               "robot_bias_std": biases})
 
 
 def simulate_axis(commands: np.ndarray, start: np.ndarray, p: dict[str, np.ndarray]
@@ -168,7 +175,7 @@ def simulate_axis(commands: np.ndarray, start: np.ndarray, p: dict[str, np.ndarr
     P = len(delay)
     alpha = -np.expm1(-DT / p["tau_s"])[:, None]
     up, down = (p[k][:, None] * DT for k in ("accel_up", "accel_down"))
-    lo, hi = p["lower"][:, None], p["upper"][:, None]
+    lo, hi, gain = p["lower"][:, None], p["upper"][:, None], p["gain"][:, None]
     history = np.zeros((steps + depth, n))  # commands, zero before each segment
     since = np.zeros(n, dtype=int)  # calls since each robot's segment began
     v = np.zeros((P, n))
@@ -180,14 +187,14 @@ def simulate_axis(commands: np.ndarray, start: np.ndarray, p: dict[str, np.ndarr
         lag = delay[:, None]
         delayed = history[k + depth - 1 - lag, np.arange(n)[None]]  # (P, n)
         delayed = np.where(lag > since[None], 0.0, delayed)  # before the segment: at rest
-        dv = (np.clip(delayed, lo, hi) - v) * alpha
+        dv = (np.clip(gain * delayed, lo, hi) - v) * alpha
         limit = np.where(v * dv < 0, down, up)
         v += np.clip(dv, -limit, limit)
         out[:, k] = v
     return out
 
 
-NAMES = ("delay_steps", "tau_s", "accel_up", "accel_down", "lower", "upper")
+NAMES = ("delay_steps", "tau_s", "accel_up", "accel_down", "lower", "upper", "gain")
 MAX_DELAY = 8  # the delay is scanned over the integers 0..MAX_DELAY
 # (start value, scan range) of each other parameter per axis. Saturation is searched inside
 # the HLC's bounds only: the commands never leave them, so a limit outside is not observable.
@@ -195,13 +202,13 @@ MAX_DELAY = 8  # the delay is scanned over the integers 0..MAX_DELAY
 AXIS_GRIDS = {
     "v_x": {"tau_s": (0.15, (0.01, 1.0)), "accel_up": (2.0, (0.2, 10.0)),
             "accel_down": (2.0, (0.2, 10.0)), "lower": (-1.0, (-1.0, -0.4)),
-            "upper": (2.0, (1.0, 2.0))},
+            "upper": (2.0, (1.0, 2.0)), "gain": (1.0, (0.7, 1.2))},
     "v_y": {"tau_s": (0.15, (0.01, 1.0)), "accel_up": (1.5, (0.2, 10.0)),
             "accel_down": (1.5, (0.2, 10.0)), "lower": (-0.75, (-0.75, -0.3)),
-            "upper": (0.75, (0.3, 0.75))},
+            "upper": (0.75, (0.3, 0.75)), "gain": (1.0, (0.7, 1.2))},
     "omega_z": {"tau_s": (0.05, (0.01, 1.0)), "accel_up": (10.0, (0.5, 80.0)),
                 "accel_down": (10.0, (0.5, 80.0)), "lower": (-1.25, (-1.25, -0.5)),
-                "upper": (1.25, (0.5, 1.25))},
+                "upper": (1.25, (0.5, 1.25)), "gain": (1.0, (0.7, 1.2))},
 }
 
 
@@ -231,6 +238,24 @@ def fit_axis(commands: np.ndarray, velocity: np.ndarray, valid: np.ndarray, star
             best[name] = float(values[np.argmin(scores)])
     rmse = float(loss([best])[0])
     return AxisResponse(int(best["delay_steps"]), *(round(best[k], 4) for k in NAMES[1:])), rmse
+
+
+def robot_bias_std(commands: np.ndarray, velocity: np.ndarray, valid: np.ndarray,
+                   start: np.ndarray, fit: AxisResponse) -> float:
+    """Std over robots (and rounds) of each one's mean residual from the fitted model: the
+    part of the error that a deterministic model cannot follow, since it comes from the
+    robot's own randomized payload, friction and gains (a surrogate may draw it per episode).
+    Robots with under 4 s of samples in a round are left out."""
+    p = {k: np.array([float(getattr(fit, k))]) for k in NAMES}
+    residual = (velocity - simulate_axis(commands, start, p)[0]) * valid
+    segment = np.cumsum(start, axis=0)  # the round of each sample, per robot
+    means = []
+    for r in np.unique(segment):
+        inside = (segment == r) & valid
+        count = inside.sum(0)
+        keep = count >= round(4.0 / DT)
+        means.extend((np.where(inside, residual, 0.0).sum(0) / np.maximum(count, 1))[keep])
+    return round(float(np.std(means)), 4) if means else float("nan")
 
 
 def integrate_pose(pose: np.ndarray, velocity: np.ndarray, dt: float = DT) -> np.ndarray:
