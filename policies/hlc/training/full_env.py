@@ -11,7 +11,7 @@ Physics at the twin's 400 Hz by default (the benchmark); 200 Hz, the rate the LL
 halves the cost for training. The robots are the nominal robot (no domain randomization).
 """
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import mujoco
 import mujoco.batch
@@ -38,6 +38,12 @@ from sim.world import standing_qpos
 TICKS_PER_STEP = round(rc.HLC_DT / rc.LLC_DT)  # 5
 ROLLABLE_TILES = (FLOOR0, FLOOR1, OBSTACLE)  # flat floors: the LLC's "flat" ground
 SPAWN_CLEARANCE = 0.03  # m above the standing height, as the LLC's training resets
+# A wheel contact whose normal lies within 15 deg of horizontal is a wheel pushing on a wall
+# or a box side; a wheel climbing a stair meets the riser's edge at ~57 deg from vertical
+# (a 6.4 cm riser, a 14 cm wheel), on the ground at 0 deg.
+WALL_NORMAL_Z = float(np.cos(np.radians(75.0)))
+_WORLD, _BODY, _WHEEL = 0, 1, 2  # what a geom is, for the collision check
+BOX_ROWS = ("centers", "half_size", "height", "speed", "active")  # MovingBoxes, per robot
 
 
 @dataclass(frozen=True)
@@ -82,6 +88,10 @@ class FullSimEnv(LLCStepping):
         self.ctrl, self.qfrc_applied = b.bind("ctrl"), b.bind("qfrc_applied")
         self.cfrc_ext, self.xpos = b.bind("cfrc_ext"), b.bind("xpos")
         self.policy = policy or LLCPolicy.load(c.controller, n)
+        robot = np.flatnonzero(self.model.body_rootid == self.index.base_body)
+        self.geom_kind = np.where(np.isin(self.model.geom_bodyid, robot), _BODY, _WORLD)
+        self.geom_kind[[self.model.geom(g).id for g in rc.WHEEL_GEOMS]] = _WHEEL
+        self._contacts: mujoco.MjData | None = None  # scratch copy of one robot's data
         self.actuators = ActuatorModel(n)
         self.latency = np.zeros(n, dtype=int)  # the nominal robot: no command latency
         self.knee_columns, self.knee_threshold = knee_limits(c.llc_env.knee_threshold)
@@ -110,7 +120,8 @@ class FullSimEnv(LLCStepping):
             self.geom_aabb = b.expand("geom_aabb")
         # what a step reports, per robot
         self.fallen = np.zeros(n, bool)  # fell during the last step
-        self.collided = np.zeros(n, bool)  # a body other than a wheel touched the world
+        # a body other than a wheel touched the world, or a wheel pushed on a wall or box side
+        self.collided = np.zeros(n, bool)
         self.llc_reward = np.zeros(n)  # the LLC's weighted reward, mean over the ticks
         self.state: dict = {}
         self.reset(np.arange(n), np.zeros((n, 3)))
@@ -202,12 +213,11 @@ class FullSimEnv(LLCStepping):
         for j, i in enumerate(ids):
             rng = self.rng if box_seeds is None else np.random.default_rng(int(box_seeds[j]))
             drawn = MovingBoxes.sample(rng, self.world, robot_xy[j:j + 1], m)
-            for f in fields(MovingBoxes):
-                value = getattr(drawn, f.name)
-                if isinstance(value, np.ndarray) and value.shape[:1] == (1,):
-                    getattr(self.boxes, f.name)[i] = value[0]
-                else:  # the world's open ground, the same for every robot
-                    setattr(self.boxes, f.name, value)
+            for name in BOX_ROWS:
+                getattr(self.boxes, name)[i] = getattr(drawn, name)[0]
+            # the world's open ground, which limits how the boxes move: every robot's
+            self.boxes.clearance, self.boxes.origin = drawn.clearance, drawn.origin
+            self.boxes.resolution = drawn.resolution
         size = geom_sizes(self.boxes)[ids]  # (k, m, 3) half sides
         self.geom_size[np.ix_(ids, self.box_geoms)] = size
         self.geom_rbound[np.ix_(ids, self.box_geoms)] = np.linalg.norm(size, axis=-1)
@@ -230,7 +240,7 @@ class FullSimEnv(LLCStepping):
                                        scales)
             self.llc_reward += reward / TICKS_PER_STEP
             self.fallen |= s["fallen"]
-            self.collided |= s["other_contact"].any(axis=1) | s["fall_causes"]["base_contact"]
+            self.collided |= self._collisions()
             self.qd_legs_prev = self.qvel[:, self.index.dof_adr[:NUM_LEG]].copy()
 
     def _tick(self) -> dict:
@@ -248,6 +258,21 @@ class FullSimEnv(LLCStepping):
             self.mocap_pos[:, self.mocap_ids] = mocap_positions(self.boxes)
         self.state = self._state()
         return self.state
+
+    def _collisions(self) -> np.ndarray:
+        """(n,) bool: a robot-world contact of a body other than a wheel, or of a wheel on a
+        near-vertical face (the batch's last substep's contacts)."""
+        out = np.zeros(self.num_envs, bool)
+        for i in range(self.num_envs):
+            d = self._contacts = self.batch.get_data(i, self._contacts)
+            if not d.ncon:
+                continue
+            kind = self.geom_kind[d.contact.geom[:d.ncon]]  # (k, 2)
+            with_world = (kind == _WORLD).sum(axis=1) == 1  # not the robot with itself
+            wall = np.abs(d.contact.frame[:d.ncon, 2]) < WALL_NORMAL_Z
+            hit = (kind == _BODY).any(axis=1) | ((kind == _WHEEL).any(axis=1) & wall)
+            out[i] = (with_world & hit).any()
+        return out
 
     def _state(self) -> dict:
         return observe.robot_state(self.qpos, self.qvel, self.cfrc_ext, self.rl, self._ground)
