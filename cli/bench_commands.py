@@ -84,6 +84,21 @@ def bench_spl(quick: QuickOption = False, as_json: JsonOption = False,
         fail(str(err))
 
 
+@bench_app.command("surrogate")
+def bench_surrogate(quick: QuickOption = False, as_json: JsonOption = False,
+                    seed: int = typer.Option(2, help="Robot seed of the held-out command "
+                                             "sequences (the fit's is 1).")) -> None:
+    """The surrogate's identified LLC response against MuJoCo + the LLC on held-out command
+    sequences: position and heading error after 1, 2 and 3 s open loop, flat and rough."""
+    from bench.surrogate import run_surrogate_bench
+    from policies.checkpoints import CheckpointError
+
+    try:
+        emit(run_surrogate_bench(quick=quick, seed=seed), as_json)
+    except CheckpointError as err:
+        fail(str(err))
+
+
 @bench_app.command("api")
 def bench_api(maps: MapsOption = None, as_json: JsonOption = False,
               seconds: float = typer.Option(30.0, min=1.0, help="How long to poll."),

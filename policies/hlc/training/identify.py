@@ -12,6 +12,7 @@ of its round when it falls or leaves its class's tiles.
 """
 
 import argparse
+import logging
 import time
 from dataclasses import asdict, dataclass
 
@@ -33,6 +34,7 @@ STAIRS = (TYPES.index("stairs_up"), TYPES.index("stairs_down"))
 ROUGH_BUMPY_LEVELS = 4  # bumpy levels 0-3: 1-5.3 cm amplitude
 ROUGH_STAIRS_LEVEL = 0  # 5 cm risers; level 1's 6.7 cm is past the worlds' 6.5 cm limit
 FIT_TERRAIN_SEED, HELD_OUT_TERRAIN_SEED = 0, 9001
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -188,6 +190,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--seed", type=int, default=RecordingConfig.seed)
     parser.add_argument("--out", default=str(RESPONSE_PATH))
     args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
     torch.set_num_threads(1)
     cfg = RecordingConfig(robots=args.robots, seed=args.seed)
     policy = LLCPolicy.load("llc", cfg.robots)
@@ -196,8 +199,8 @@ def main(argv: list[str] | None = None) -> None:
         t0 = time.perf_counter()
         recordings[name] = record(terrain_class, cfg, policy)
         wall[name] = round(time.perf_counter() - t0, 1)
-        print(f"{name}: recorded {recordings[name].valid.sum() * DT:.0f} robot-seconds "
-              f"in {wall[name]} s", flush=True)
+        log.info("%s: recorded %.0f robot-seconds in %s s", name,
+                 recordings[name].valid.sum() * DT, wall[name])
     t0 = time.perf_counter()
     command = COMMAND + (f" --robots {args.robots}" if args.robots != RecordingConfig.robots
                          else "") + (f" --seed {args.seed}" if args.seed != 1 else "")
@@ -213,7 +216,7 @@ def main(argv: list[str] | None = None) -> None:
                       "flat_tiles": "flat column levels 1-8 and the flat border"}})
     response.metadata["fit_wall_clock_s"] = round(time.perf_counter() - t0, 1)
     response.save(args.out)
-    print(f"fitted in {response.metadata['fit_wall_clock_s']} s -> {args.out}")
+    log.info("fitted in %s s -> %s", response.metadata["fit_wall_clock_s"], args.out)
 
 
 if __name__ == "__main__":
