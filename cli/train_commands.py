@@ -76,3 +76,40 @@ def llc_student(stage: StageOption = None, runs: RunsOption = None, out_dir: Out
     """The student pipeline: DAgger stages on the GRU student from the teacher pipeline's
     stages (ships llc_student.pt)."""
     _run("student", stage, runs, out_dir, max_hours, fresh, list_only, as_json)
+
+
+@train_app.command("hlc")
+def hlc(stage: Annotated[str, typer.Option(
+            "--stage", help="surrogate: PPO from scratch on the LLC's identified response; "
+            "full: fine-tuning in MuJoCo with the frozen LLC, from the surrogate stage's "
+            "export.")] = "surrogate",
+        iterations: Annotated[int | None, typer.Option(
+            help="Stop after this many iterations (default: the recipe's).")] = None,
+        num_envs: Annotated[int | None, typer.Option(
+            help="Robots stepped together (default: the recipe's).")] = None,
+        runs: Annotated[Path | None, typer.Option(
+            "--runs", help="Folder of the stages' run folders (default runs/hlc).")] = None,
+        out: Annotated[Path | None, typer.Option(
+            "--out", help="The exported checkpoint (default policies/checkpoints/hlc.pt).")
+        ] = None,
+        max_hours: HoursOption = None, fresh: FreshOption = False,
+        as_json: JsonOption = False) -> None:
+    """The navigation policy (HLC): one stage of policies/hlc/training/recipe.py, with
+    progress, a checkpoint every few iterations and resume."""
+    from policies.checkpoints import CheckpointError
+
+    if stage not in ("surrogate", "full"):
+        fail(f"--stage {stage}: expected surrogate or full")
+    if max_hours is not None and max_hours <= 0:
+        fail(f"--max-hours {max_hours}: expected a positive time")
+    for name, value in (("--iterations", iterations), ("--num-envs", num_envs)):
+        if value is not None and value < 1:
+            fail(f"{name} {value}: expected a positive number")
+    from policies.hlc.training.train import OUT, RUNS, train_hlc
+
+    try:
+        summary = train_hlc(stage, runs or RUNS, out or OUT, iterations, num_envs,
+                            None if max_hours is None else max_hours * 3600, fresh)
+    except CheckpointError as err:
+        fail(str(err))
+    emit(summary, as_json)

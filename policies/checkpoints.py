@@ -89,3 +89,10 @@ def _differences(found, expected, prefix: str = "") -> list[str]:
     if found == expected:
         return []
     return [f"{prefix.rstrip('.')}: file has {found!r}, code has {expected!r}"]
+
+
+def file_sha256(path: Path) -> str:
+    """The sha256 of a checkpoint file: how one policy names the policy it was trained with."""
+    import hashlib
+
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
