@@ -32,7 +32,7 @@ from sim.moving_boxes import (
     mocap_positions,
 )
 from sim.robot import constants as rc
-from sim.wfc_world import FLOOR0, FLOOR1, OBSTACLE, GeneratedWorld
+from sim.wfc_world import FLOOR0, FLOOR1, OBSTACLE, TILE_SIZE, GeneratedWorld
 from sim.world import standing_qpos
 
 TICKS_PER_STEP = round(rc.HLC_DT / rc.LLC_DT)  # 5
@@ -112,9 +112,8 @@ class FullSimEnv(LLCStepping):
             self.mocap_pos = b.bind("mocap_pos")
             self.mocap_ids = np.array([self.model.body(name).mocapid[0]
                                        for name in MOVING_BOX_NAMES[:c.max_boxes]])
-            box_geoms = np.array([self.model.geom(f"{name}_geom").id
-                                  for name in MOVING_BOX_NAMES[:c.max_boxes]])
-            self.box_geoms = box_geoms
+            self.box_geoms = np.array([self.model.geom(f"{name}_geom").id
+                                       for name in MOVING_BOX_NAMES[:c.max_boxes]])
             self.geom_size = b.expand("geom_size")
             self.geom_rbound = b.expand("geom_rbound")
             self.geom_aabb = b.expand("geom_aabb")
@@ -124,7 +123,10 @@ class FullSimEnv(LLCStepping):
         self.collided = np.zeros(n, bool)
         self.llc_reward = np.zeros(n)  # the LLC's weighted reward, mean over the ticks
         self.state: dict = {}
-        self.reset(np.arange(n), np.zeros((n, 3)))
+        # every robot stands somewhere walkable until its first episode's reset
+        nodes = sorted(world.graph.nodes)
+        first = world.node_xy(nodes[:1])[0] if nodes else np.full(2, TILE_SIZE / 2)
+        self.reset(np.arange(n), np.tile([*first, 0.0], (n, 1)))
 
     # --- what the HLC side reads ---------------------------------------------------------
     @property
