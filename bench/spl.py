@@ -62,6 +62,7 @@ class WorldTask:
     memoryless: bool = False
     physics_dt: float = rc.PHYSICS_DT
     time_limit_s: float = TIME_LIMIT_S
+    hlc_checkpoint: Path | None = None  # None: the committed HLC
 
 
 @dataclass
@@ -92,12 +93,13 @@ class HLCDriver:
 
     name = "hlc"
 
-    def __init__(self, num_robots: int, memoryless: bool = False):
+    def __init__(self, num_robots: int, memoryless: bool = False,
+                 checkpoint: Path | None = None):
         from policies.hlc.observation import HLCObserver
         from policies.hlc.policy import HLCPolicy
 
         self.observer = HLCObserver(num_robots, memoryless=memoryless)
-        self.policy = HLCPolicy.load(num_robots=num_robots)
+        self.policy = HLCPolicy.load(checkpoint, num_robots=num_robots)
         self.goals = np.zeros((num_robots, 2))
 
     def reset(self, env: FullSimEnv, goals: np.ndarray) -> None:
@@ -112,9 +114,10 @@ class HLCDriver:
         return commands
 
 
-def make_driver(navigator: str, num_robots: int, memoryless: bool):
+def make_driver(navigator: str, num_robots: int, memoryless: bool,
+                checkpoint: Path | None = None):
     if navigator == "hlc":
-        return HLCDriver(num_robots, memoryless)
+        return HLCDriver(num_robots, memoryless, checkpoint)
     if navigator == "planner":
         from bench.spl_planner import PlannerDriver
 
@@ -135,7 +138,7 @@ def run_world(task: WorldTask) -> WorldOutcome:
                                              seed=task.world_seed))
     env.reset(np.arange(n), np.array([s.start for s in specs]),
               np.array([s.box_seed for s in specs]))
-    driver = make_driver(task.navigator, n, task.memoryless)
+    driver = make_driver(task.navigator, n, task.memoryless, task.hlc_checkpoint)
     goals = np.array([s.goal for s in specs])
     driver.reset(env, goals)
     out = WorldOutcome(results=[])
@@ -176,9 +179,11 @@ def run_world(task: WorldTask) -> WorldOutcome:
 
 
 def world_tasks(specs: list[EpisodeSpec], navigator: str, memoryless: bool,
-                physics_dt: float = rc.PHYSICS_DT) -> list[WorldTask]:
+                physics_dt: float = rc.PHYSICS_DT, hlc_checkpoint: Path | None = None
+                ) -> list[WorldTask]:
     """One task per world, its episodes in order (held_out_episodes lists them by world)."""
-    return [WorldTask(seed, tuple(group), navigator, memoryless, physics_dt)
+    return [WorldTask(seed, tuple(group), navigator, memoryless, physics_dt,
+                      hlc_checkpoint=hlc_checkpoint)
             for seed, group in groupby(specs, key=lambda s: s.world_seed)]
 
 
@@ -225,7 +230,8 @@ def run_tasks(tasks: list[WorldTask], workers: int, ray_address: str | None,
 # --- the HLC's own figures -------------------------------------------------------------
 
 
-def hlc_step_ms(memoryless: bool = False, calls: int = HLC_TIMING_CALLS) -> float:
+def hlc_step_ms(memoryless: bool = False, checkpoint: Path | None = None,
+                calls: int = HLC_TIMING_CALLS) -> float:
     """ms per HLC decision for one robot on one torch thread: the observation update (scan
     history, position buffer, waypoints) and the network's inference; the scan itself is
     given, as the elevation map's sample is on the robot."""
@@ -238,7 +244,8 @@ def hlc_step_ms(memoryless: bool = False, calls: int = HLC_TIMING_CALLS) -> floa
     try:
         spec = held_out_episodes(1)[0]
         world = GeneratedWorld.generate(spec.world_seed)
-        observer, policy = HLCObserver(1, memoryless=memoryless), HLCPolicy.load(num_robots=1)
+        observer = HLCObserver(1, memoryless=memoryless)
+        policy = HLCPolicy.load(checkpoint, num_robots=1)
         xy, yaw = np.array([spec.start[:2]]), np.array([spec.start[2]])
         observer.reset(np.arange(1), xy, yaw)
         goal = np.array([spec.goal])
@@ -256,7 +263,8 @@ def hlc_step_ms(memoryless: bool = False, calls: int = HLC_TIMING_CALLS) -> floa
         torch.set_num_threads(threads)
 
 
-def surrogate_figures(specs: list[EpisodeSpec], memoryless: bool) -> dict:
+def surrogate_figures(specs: list[EpisodeSpec], memoryless: bool,
+                      checkpoint: Path | None = None) -> dict:
     """The same episodes in the surrogate of the HLC's first stage (policies/hlc/training/
     surrogate_env.py), as spl_surrogate_* / success_surrogate_*; {} where it has no episode
     runner."""
@@ -266,7 +274,8 @@ def surrogate_figures(specs: list[EpisodeSpec], memoryless: bool) -> dict:
         return {}
     from policies.hlc.policy import HLCPolicy
 
-    results = run_surrogate_episodes(HLCPolicy.load(num_robots=len(specs)), specs, memoryless)
+    policy = HLCPolicy.load(checkpoint, num_robots=len(specs))
+    results = run_surrogate_episodes(policy, specs, memoryless)
     summary = spl_summary(specs, results)
     return {f"{kind}_surrogate_{b}": summary[f"{kind}_{b}"]
             for kind in ("spl", "success") for b in ("5_10", "10_20")}
@@ -278,12 +287,15 @@ def surrogate_figures(specs: list[EpisodeSpec], memoryless: bool) -> dict:
 def run_spl_bench(navigator: str = "hlc", episodes: int | None = None, quick: bool = False,
                   ablation: str | None = None, ray_address: str | None = None,
                   workers: int | None = None, physics_dt: float = rc.PHYSICS_DT,
+                  hlc_checkpoint: Path | None = None,
                   progress: Callable[[str], None] | None = None) -> dict:
     if navigator not in NAVIGATORS:
         raise SplBenchError(f"unknown navigator {navigator!r}; choose one of "
                             f"{', '.join(NAVIGATORS)}")
     if ablation not in (None, *ABLATIONS):
         raise SplBenchError(f"unknown ablation {ablation!r}; choose one of {', '.join(ABLATIONS)}")
+    if hlc_checkpoint is not None and navigator != "hlc":
+        raise SplBenchError(f"a checkpoint is the HLC's; the {navigator} takes none")
     if ablation and navigator != "hlc":
         raise SplBenchError(f"--ablation {ablation} is an ablation of the HLC, not of the "
                             f"{navigator}")
@@ -292,7 +304,7 @@ def run_spl_bench(navigator: str = "hlc", episodes: int | None = None, quick: bo
     per_world = QUICK_PER_WORLD if quick else PER_WORLD
     count = episodes or (QUICK_WORLDS * QUICK_PER_WORLD if quick else DEFAULT_EPISODES)
     specs = held_out_episodes(count, per_world)
-    tasks = world_tasks(specs, navigator, memoryless, physics_dt)
+    tasks = world_tasks(specs, navigator, memoryless, physics_dt, hlc_checkpoint)
     workers = min(workers or os.cpu_count() or 1, len(tasks))
     say(f"bench spl: {navigator}{' (' + ablation + ')' if ablation else ''}, {len(specs)} "
         f"episodes on {len(tasks)} worlds, "
@@ -321,8 +333,8 @@ def run_spl_bench(navigator: str = "hlc", episodes: int | None = None, quick: bo
         "wall_s": round(wall, 1),
     }
     if navigator == "hlc":
-        report["hlc_step_ms"] = round(hlc_step_ms(memoryless), 3)
-        surrogate = surrogate_figures(specs, memoryless)
+        report["hlc_step_ms"] = round(hlc_step_ms(memoryless, hlc_checkpoint), 3)
+        surrogate = surrogate_figures(specs, memoryless, hlc_checkpoint)
         report.update({k: round(v, 3) for k, v in surrogate.items()})
         if surrogate:
             report["spl_gap_5_10"] = round(summary["spl_5_10"] - surrogate["spl_surrogate_5_10"], 3)

@@ -72,14 +72,18 @@ def bench_spl(quick: QuickOption = False, as_json: JsonOption = False,
                   None, "--ray-address", help="Run the worlds as tasks on this Ray cluster "
                   "(needs `pip install ray`); default: local processes."),
               workers: int | None = typer.Option(
-                  None, min=1, help="Local processes (default: one per CPU).")) -> None:
+                  None, min=1, help="Local processes (default: one per CPU)."),
+              checkpoint: Path | None = typer.Option(
+                  None, "--checkpoint", help="An HLC checkpoint to bench (default: the "
+                  "committed policies/checkpoints/hlc.pt).")) -> None:
     """SPL and success rate (5-10 m, 10-20 m paths) on held-out generated worlds, in full
     simulation with the committed LLC; for the HLC also in its surrogate."""
     from bench.spl import SplBenchError, run_spl_bench
     from policies.checkpoints import CheckpointError
 
     try:
-        emit(run_spl_bench(navigator, episodes, quick, ablation, ray_address, workers), as_json)
+        emit(run_spl_bench(navigator, episodes, quick, ablation, ray_address, workers,
+                           hlc_checkpoint=checkpoint), as_json)
     except (SplBenchError, CheckpointError) as err:
         fail(str(err))
 
