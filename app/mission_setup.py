@@ -15,15 +15,17 @@ from app.autonomy.mission_runner import (
     RunnerConfig,
 )
 from app.autonomy.navigator import Navigator
+from app.autonomy.hlc_navigator import HLCNavigator
 from app.autonomy.planner import PlannerNavigator
 from app.autonomy.pointcloud_io import PointCloudError, read_point_cloud
+from policies.checkpoints import CheckpointError
 from policies.llc.policy import LLCPolicy
 from sim.prescan import ensure_prescan
 from sim.site import Site
 
 log = logging.getLogger("citynav.mission")
 
-NAVIGATORS: dict[str, type] = {"planner": PlannerNavigator}
+NAVIGATORS: dict[str, type] = {"planner": PlannerNavigator, "hlc": HLCNavigator}
 DEFAULT_NAVIGATOR = "planner"
 
 
@@ -31,11 +33,16 @@ class MissionSetupError(ValueError):
     """A mission that cannot start: unknown navigator, unreadable prescan, missing policy."""
 
 
-def make_navigator(name: str) -> Navigator:
+def make_navigator(name: str | None = None) -> Navigator:
+    """A navigator by name (None: DEFAULT_NAVIGATOR)."""
+    name = name or DEFAULT_NAVIGATOR
     if name not in NAVIGATORS:
         raise MissionSetupError(f"unknown navigator {name!r}; choose one of "
                                 f"{', '.join(NAVIGATORS)}")
-    return NAVIGATORS[name]()
+    try:
+        return NAVIGATORS[name]()
+    except CheckpointError as err:
+        raise MissionSetupError(f"navigator {name!r}: {err}") from err
 
 
 class MissionSetup:
@@ -59,7 +66,8 @@ class MissionSetup:
             self._prescans[path] = cached
         return cached[1]
 
-    def runner(self, site: Site, graph: NavGraph, goals: list[MissionGoal], navigator: str,
+    def runner(self, site: Site, graph: NavGraph, goals: list[MissionGoal],
+               navigator: str | None,
                publishers: tuple[Publisher, ...] = (), config: RunnerConfig | None = None,
                control: MissionControl | None = None,
                closed_edges: dict[int, str] | None = None) -> MissionRunner:

@@ -64,7 +64,7 @@ class ProgressLog:
         pass
 
 
-def run_headless(site_name: str, maps: Path | None, goals: list[dict], navigator: str,
+def run_headless(site_name: str, maps: Path | None, goals: list[dict], navigator: str | None,
                  fast: bool, seed: int = 0, publishers: tuple = ()) -> dict:
     """Resolve the goals, run the mission, return its summary (raises on bad input)."""
     from app.autonomy.capabilities import Capabilities
@@ -93,7 +93,9 @@ def mission(
     goals: Annotated[str, typer.Option(
         "--goals", help="Goal names, node ids or X,Y points, in order: 'Bakery,Post office', "
         "'64,59' or 'Bakery;-14,-13' (';' separates goals when one is a point).")],
-    navigator: Annotated[str, typer.Option(help="Local navigator: planner.")] = "planner",
+    navigator: Annotated[str | None, typer.Option(
+        help="Local navigator: hlc (the learned policy) or planner (the conventional one); "
+        "default: the mission runner's.")] = None,
     fast: Annotated[bool, typer.Option("--fast", help="As fast as the machine allows "
                                        "(default: real time).")] = False,
     seed: Annotated[int, typer.Option(help="Seed of the sensor noise.")] = 0,

@@ -288,7 +288,8 @@ class MissionRunner:
             tic = time.perf_counter()
             output = self.navigator.step(NavigatorInput(
                 t, self.pose, waypoints, self.goal_index == len(self.goals) - 1,
-                self.elevation, self.people, float(np.hypot(*self.onboard.velocity[:2]))))
+                self.elevation, self.people, float(np.hypot(*self.onboard.velocity[:2])),
+                self.onboard.policy.hidden_state()))
             self._time("navigator", tic)
         self.command = output.command
         # 5. Supervise: falls, localization, goals, blocked ways

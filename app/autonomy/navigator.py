@@ -33,6 +33,8 @@ class NavigatorInput:
     people: PeopleBuffer
     speed: float
     """m/s: estimated horizontal speed (odometry)."""
+    llc_hidden: np.ndarray | None = None
+    """(1, 256) the LLC's GRU state after its last step (the HLC observes it)."""
 
     @property
     def xy_yaw(self) -> tuple[float, float, float]:

@@ -36,12 +36,15 @@ class PositionBuffer:
 
     def update(self, xy: np.ndarray) -> None:
         # a new entry once the robot is MEMORY_SPACING from the newest one
-        moved = np.linalg.norm(xy - self.xy[:, 0], axis=1) >= L.MEMORY_SPACING
-        for a in (self.xy, self.visits, self.valid):
-            a[moved] = np.roll(a[moved], 1, axis=1)
-        self.xy[moved, 0], self.visits[moved, 0], self.valid[moved, 0] = xy[moved], 0.0, True
+        step = xy - self.xy[:, 0]
+        moved = np.hypot(step[:, 0], step[:, 1]) >= L.MEMORY_SPACING
+        if moved.any():
+            for a in (self.xy, self.visits, self.valid):
+                a[moved] = np.roll(a[moved], 1, axis=1)
+            self.xy[moved, 0], self.visits[moved, 0], self.valid[moved, 0] = xy[moved], 0, True
         # this step is a visit of the nearest entry within the visit radius
-        d = np.where(self.valid, np.linalg.norm(self.xy - xy[:, None], axis=2), np.inf)
+        rel = self.xy - xy[:, None]
+        d = np.where(self.valid, np.hypot(rel[..., 0], rel[..., 1]), np.inf)
         nearest = np.argmin(d, axis=1)
         near = d[np.arange(len(xy)), nearest] < L.MEMORY_VISIT_RADIUS
         self.visits[np.flatnonzero(near), nearest[near]] += 1

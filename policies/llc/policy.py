@@ -71,6 +71,16 @@ class LLCPolicy:
         if self.is_recurrent:
             self.model.reset()
 
+    def hidden_state(self) -> np.ndarray | None:
+        """(n, hidden) float32: the student GRU's state after its last step (zeros before
+        the first; None for the teacher, which has none); what the HLC observes of the LLC."""
+        if not self.is_recurrent:
+            return None
+        h = self.model.get_hidden_state()
+        if h is None:
+            return np.zeros((self.num_robots, self.model.rnn.rnn.hidden_size), np.float32)
+        return h[-1].numpy().astype(np.float32, copy=True)
+
     @torch.inference_mode()
     def act(self, obs: np.ndarray) -> np.ndarray:
         """(n, obs_dim) observations -> (n, 16) actions."""

@@ -7,7 +7,8 @@ elevation map's view of them), relative to the ground under the robot, with nois
 observation is filled by policies/hlc/observation.py, as on the robot.
 
 Episodes (paper, "Using Navigation Graphs for RL"): a world from the pool, a Dijkstra path
-between two random nodes, a look-ahead drawn from U[5, 20] m for anchor pursuit; a robot that
+between two random nodes, a look-ahead drawn from U[5, 20] m for anchor pursuit (in a share of
+episodes the path's end is the only waypoint, as in the SPL benchmark); a robot that
 has stayed at its path's end for `goal_hold_s` gets a new path from there (the episode goes
 on, so no samples are spent standing at a reached goal). For evaluation, `evaluate` puts
 each robot on a fixed episode instead (a world, a start, one waypoint at the goal).
@@ -53,6 +54,8 @@ class TaskConfig:
     # whose robots share one MuJoCo model), every episode ending as a time-out
     episode_s: float = 20.0
     lookahead_m: tuple[float, float] = (5.0, 20.0)
+    goal_only_share: float = 0.3  # episodes whose one waypoint is the path's end, as in the
+    # SPL benchmark (the paper's protocol): the policy must find the way itself
     path_m: tuple[float, float] = (3.0, 30.0)
     max_boxes: int = 3
     goal_hold_s: float = 2.0
@@ -205,7 +208,7 @@ class NavigationEnv(VecEnv):
     def reset_ids(self, ids: np.ndarray) -> None:
         if not len(ids):
             return
-        c, rng = self.cfg, self.rng
+        rng = self.rng
         self.world_id[ids] = rng.integers(0, len(self.pool), len(ids))
         self._new_paths(ids, from_robot=False)
         self.yaw[ids] = rng.uniform(-np.pi, np.pi, len(ids))
@@ -255,6 +258,8 @@ class NavigationEnv(VecEnv):
                 path = np.concatenate([self.xy[i][None], path])
             else:
                 self.xy[i] = path[0] + rng.uniform(-0.3, 0.3, 2)
+            if rng.random() < c.goal_only_share:
+                path = np.stack([self.xy[i], path[-1]])
             self.tracker.set_paths([i], [path], rng.uniform(*c.lookahead_m), self.xy[i][None])
         self.held[ids] = 0.0
 

@@ -43,3 +43,41 @@ class SurrogateMotion:
 
 def surrogate_env(cfg: TaskConfig, worlds=None) -> NavigationEnv:
     return NavigationEnv(cfg, SurrogateMotion(cfg.num_envs), worlds)
+
+
+def run_surrogate_episodes(policy, specs, memoryless: bool = False, time_limit_s: float = 60.0,
+                           max_boxes: int = 3, goal_radius: float = 0.5) -> list:
+    """The SPL benchmark's episodes (policies/hlc/episodes.py) in the surrogate, all at once:
+    each robot in its spec's world at its start, one waypoint at its goal; an episode ends at
+    the goal, at a failure or at the time limit (the moving boxes are drawn alike, not the
+    same ones)."""
+    from policies.hlc.episodes import EpisodeResult
+    from sim.wfc_world import GeneratedWorld
+
+    seeds = sorted({s.world_seed for s in specs})
+    worlds = [GeneratedWorld.generate(seed) for seed in seeds]
+    n = len(specs)
+    cfg = TaskConfig(num_envs=n, world_pool=len(worlds), max_boxes=max_boxes,
+                     scan_noise_m=0.0, memoryless=memoryless)
+    env = NavigationEnv(cfg, SurrogateMotion(n), worlds)
+    starts = np.array([s.start for s in specs], float)
+    goals = np.array([s.goal for s in specs], float)
+    env.evaluate([seeds.index(s.world_seed) for s in specs], starts, goals,
+                 specs[0].box_seed if specs else 0)
+    active, success = np.ones(n, bool), np.zeros(n, bool)
+    failed, length, time_s = np.zeros(n, bool), np.zeros(n), np.full(n, time_limit_s)
+    for k in range(int(round(time_limit_s / 0.1))):
+        before = env.xy.copy()
+        _, _, done, _ = env.step(policy.act(env.get_observations()))
+        length += np.where(active, np.hypot(*(env.xy - before).T), 0.0)
+        done = done.numpy() & active
+        reached = active & ~done & (np.linalg.norm(env.xy - goals, axis=1) < goal_radius)
+        failed |= done
+        success |= reached
+        time_s = np.where(active & (done | reached), (k + 1) * 0.1, time_s)
+        active &= ~(done | reached)
+        if not active.any():
+            break
+    return [EpisodeResult(success=bool(success[i]), path_length_m=float(length[i]),
+                          time_s=float(time_s[i]), fell=bool(failed[i]), collided=False)
+            for i in range(n)]
