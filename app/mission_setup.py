@@ -6,6 +6,7 @@ from pathlib import Path
 
 from app.autonomy.capabilities import Capabilities, edges_beyond
 from app.autonomy.graph import NavGraph
+from app.autonomy.hlc_navigator import HLCNavigator
 from app.autonomy.localization import PrescanMap
 from app.autonomy.mission_runner import (
     MissionControl,
@@ -15,7 +16,6 @@ from app.autonomy.mission_runner import (
     RunnerConfig,
 )
 from app.autonomy.navigator import Navigator
-from app.autonomy.hlc_navigator import HLCNavigator
 from app.autonomy.planner import PlannerNavigator
 from app.autonomy.pointcloud_io import PointCloudError, read_point_cloud
 from policies.checkpoints import CheckpointError
