@@ -12,7 +12,8 @@ episode goes on.
 Navigators: `hlc` (the committed HLC, scans from the world's true heights, the LLC's hidden
 state from the simulation) and `planner` (the conventional navigator on a perfect elevation
 map, bench/spl_planner.py). For the HLC the same episodes are also scored in the surrogate of
-its first training stage, so that the sim-to-sim gap shows.
+its first training stage (spl_surrogate_*), so that the sim-to-sim gap shows (spl_gap_*:
+surrogate minus full simulation).
 
 The episodes of one world run together in one batch; worlds fan out over local processes,
 or over a Ray cluster (`--ray-address`).
@@ -275,7 +276,8 @@ def surrogate_figures(specs: list[EpisodeSpec], memoryless: bool,
     from policies.hlc.policy import HLCPolicy
 
     policy = HLCPolicy.load(checkpoint, num_robots=len(specs))
-    results = run_surrogate_episodes(policy, specs, memoryless)
+    results = run_surrogate_episodes(policy, specs, memoryless, time_limit_s=TIME_LIMIT_S,
+                                     max_boxes=MAX_BOXES, goal_radius=GOAL_RADIUS)
     summary = spl_summary(specs, results)
     return {f"{kind}_surrogate_{b}": summary[f"{kind}_{b}"]
             for kind in ("spl", "success") for b in ("5_10", "10_20")}
@@ -336,11 +338,11 @@ def run_spl_bench(navigator: str = "hlc", episodes: int | None = None, quick: bo
         report["hlc_step_ms"] = round(hlc_step_ms(memoryless, hlc_checkpoint), 3)
         surrogate = surrogate_figures(specs, memoryless, hlc_checkpoint)
         report.update({k: round(v, 3) for k, v in surrogate.items()})
-        if surrogate:
-            report["spl_gap_5_10"] = round(summary["spl_5_10"] - surrogate["spl_surrogate_5_10"], 3)
-            report["spl_gap_10_20"] = round(summary["spl_10_20"]
-                                            - surrogate["spl_surrogate_10_20"], 3)
-        else:
+        if not surrogate:
             report["surrogate"] = "not scored: policies.hlc.training.surrogate_env has no " \
                                   "run_surrogate_episodes"
+        # the sim-to-sim gap: what the surrogate promised and full simulation did not keep
+        for b in ("5_10", "10_20") if surrogate else ():
+            gap = surrogate[f"spl_surrogate_{b}"] - summary[f"spl_{b}"]
+            report[f"spl_gap_{b}"] = round(gap, 3)
     return report

@@ -99,6 +99,14 @@ def test_bench_spl_with_the_hlc_end_to_end():
     report = json.loads(out.stdout.strip().splitlines()[-1])
     assert report["episodes"] == 2 and 0.0 <= report["spl_10_20"] <= 1.0
     assert 0.0 < report["hlc_step_ms"] < 50.0
+    # the same episodes in the surrogate, and the gap between the two
+    assert 0.0 <= report["spl_surrogate_10_20"] <= 1.0
+    assert report["spl_gap_10_20"] == pytest.approx(
+        report["spl_surrogate_10_20"] - report["spl_10_20"], abs=2e-3)
+    out = runner.invoke(app, ["bench", "spl", "--navigator", "hlc", "--ablation", "memoryless",
+                              "--quick", "--episodes", "1", "--workers", "1", "--json"])
+    assert out.exit_code == 0, out.output
+    assert json.loads(out.stdout.strip().splitlines()[-1])["ablation"] == "memoryless"
 
 
 def test_unknown_navigators_ablations_and_a_missing_ray_are_named(monkeypatch):
