@@ -15,7 +15,7 @@ DELIVERY_GOALS = ("Plaza fountain", "Plaza lawn", "Courtyard gate", "Library", "
 QUICK_GOALS = ("Plaza fountain", "Plaza lawn")
 
 
-def run_mission_bench(maps: Path | None, navigator: str = "planner", quick: bool = False,
+def run_mission_bench(maps: Path | None, navigator: str | None = None, quick: bool = False,
                       seed: int = 0) -> dict:
     from cli.mission_command import run_headless
 

@@ -47,7 +47,9 @@ def bench_localization(maps: MapsOption = None, quick: QuickOption = False,
 @bench_app.command("mission")
 def bench_mission(maps: MapsOption = None, quick: QuickOption = False,
                   as_json: JsonOption = False,
-                  navigator: str = typer.Option("planner", help="Local navigator: planner."),
+                  navigator: str | None = typer.Option(
+                      None, help="Local navigator: hlc or planner (default: the mission "
+                      "runner's)."),
                   seed: int = typer.Option(0, help="Seed of the sensor noise.")) -> None:
     """The delivery benchmark: 13 named goals of the default site as one mission."""
     from app.mission_setup import MissionSetupError

@@ -20,6 +20,7 @@ import mujoco
 import networkx as nx
 import numpy as np
 
+from sim.height_grid import bilinear
 from sim.robot import constants as rc
 from sim.wfc import TileRules, collapse, learn_rules
 
@@ -252,15 +253,7 @@ class GeneratedWorld:
     def height(self, xy: np.ndarray) -> np.ndarray:
         """Bilinear static ground height (m) at (..., 2) map points; outside the grid the
         nearest sample (the border wall)."""
-        g = (np.asarray(xy, float) - self.origin) / HEIGHT_RESOLUTION - 0.5
-        nx_, ny_ = self.heights.shape
-        i0 = np.clip(np.floor(g[..., 0]).astype(int), 0, nx_ - 2)
-        j0 = np.clip(np.floor(g[..., 1]).astype(int), 0, ny_ - 2)
-        fx = np.clip(g[..., 0] - i0, 0, 1)
-        fy = np.clip(g[..., 1] - j0, 0, 1)
-        h = self.heights
-        return ((1 - fx) * (1 - fy) * h[i0, j0] + fx * (1 - fy) * h[i0 + 1, j0]
-                + (1 - fx) * fy * h[i0, j0 + 1] + fx * fy * h[i0 + 1, j0 + 1])
+        return bilinear(self.heights, self.origin, HEIGHT_RESOLUTION, xy)
 
     def tile_at(self, xy: np.ndarray) -> np.ndarray:
         """(...,) tile index under (..., 2) map points, -1 outside the tile grid."""

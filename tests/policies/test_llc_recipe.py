@@ -92,7 +92,8 @@ def _strings(value):
 
 def test_the_committed_metadata_names_repository_files_only():
     files = sorted(p.name for p in CHECKPOINT_DIR.glob("*.json"))
-    assert files == ["llc_student.json", "llc_student_training_state.json", "llc_teacher.json",
+    assert files == ["hlc.json", "hlc_training_state.json", "llc_response.json",
+                     "llc_student.json", "llc_student_training_state.json", "llc_teacher.json",
                      "llc_teacher_told.json", "llc_teacher_training_state.json",
                      "stairs_teacher.json"]
     for name in files:

@@ -6,6 +6,8 @@ state, which the HLC now sees, and the LLC's reward, which the task weighs with 
 boxes stay a stage-1 matter: here the robots meet the static worlds only.
 """
 
+import os
+
 import numpy as np
 
 from policies.hlc.training.full_env import FullSimConfig, FullSimEnv
@@ -14,7 +16,9 @@ from policies.hlc.training.navigation_env import MotionStep, NavigationEnv, Task
 
 class FullMotion:
     def __init__(self, physics_dt: float):
-        self.config = FullSimConfig(physics_dt=physics_dt, max_boxes=0)
+        # the batch steps its robots on every core this process may use
+        self.config = FullSimConfig(physics_dt=physics_dt, max_boxes=0,
+                                    num_threads=len(os.sched_getaffinity(0)))
         self.sim: FullSimEnv | None = None
 
     def new_worlds(self, env: NavigationEnv) -> None:

@@ -111,7 +111,9 @@ def _on_all_cores(update):
     rollouts it stays on one thread (oversubscribing the cores slowed the forward pass 25x)."""
 
     def wrapped(*args, **kwargs):
-        torch.set_num_threads(os.cpu_count() or 1)
+        # the cores this process may run on (taskset), not all of the machine's: two torch
+        # threads sharing one core spin at every barrier and the update takes 10x longer
+        torch.set_num_threads(len(os.sched_getaffinity(0)))
         try:
             return update(*args, **kwargs)
         finally:

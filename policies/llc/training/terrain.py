@@ -21,6 +21,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from sim.height_grid import bilinear
+
 # the column order is what saved curricula index
 TYPES = ("flat", "bumpy", "slope_down", "slope_up", "step_up", "step_down", "stairs_up",
          "stairs_down")
@@ -136,15 +138,7 @@ class Terrain:
 
     def height(self, xy: np.ndarray) -> np.ndarray:
         """Bilinear terrain height at (..., 2) map points."""
-        g = (np.asarray(xy) - self.origin) / RESOLUTION - 0.5
-        nx, ny = self.heights.shape
-        i0 = np.clip(np.floor(g[..., 0]).astype(int), 0, nx - 2)
-        j0 = np.clip(np.floor(g[..., 1]).astype(int), 0, ny - 2)
-        fx = np.clip(g[..., 0] - i0, 0, 1)
-        fy = np.clip(g[..., 1] - j0, 0, 1)
-        h = self.heights
-        return ((1 - fx) * (1 - fy) * h[i0, j0] + fx * (1 - fy) * h[i0 + 1, j0]
-                + (1 - fx) * fy * h[i0, j0 + 1] + fx * fy * h[i0 + 1, j0 + 1])
+        return bilinear(self.heights, self.origin, RESOLUTION, xy)
 
     def normal(self, xy: np.ndarray) -> np.ndarray:
         """(..., 3) unit terrain normals from central differences over 10 cm."""
