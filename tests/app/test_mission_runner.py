@@ -53,6 +53,18 @@ def test_a_two_goal_mission_end_to_end_headless():
         assert summary["profile_ms_per_tick"][stage] > 0.0
 
 
+def test_the_learned_navigator_drives_a_mission_leg(setup, site):
+    """The committed HLC in the closed loop: its scan from the elevation map, the LLC's
+    hidden state from the running LLC, the route's anchor-pursuit waypoints."""
+    graph = load_graph(site.graph_path)
+    runner = setup.runner(site, graph, [MissionGoal(FOUNTAIN, "Plaza fountain")], "hlc",
+                          config=RunnerConfig(realtime=False))
+    summary = runner.run().summary()
+    assert summary["navigator"] == "hlc"
+    assert summary["state"] == "succeeded", summary.get("reason")
+    assert summary["falls"] == 0
+
+
 class PutRoadblock:
     """At `t`, a 12 m fence across the edge 62 -> 59, halfway along it (no way round it within
     the 8 m local map)."""

@@ -6,6 +6,9 @@ LLC's rewards (w_l) and its hidden state (through the zero-initialised encoder).
 follow the paper's HLC table (discount 0.991, KL target 0.01, clip 0.2, entropy 0.001,
 5 epochs, adaptive learning rate); the batch is smaller (12 288 transitions in 4 minibatches
 in stage 1, 2 048 in stage 2, instead of 150 000 in 10) to fit two CPU cores.
+
+The shipped policies/checkpoints/hlc.pt is stage 1's result: stage 2 as configured here made
+the benchmark's 10-20 m SPL worse (docs/hlc.md, "Shipped").
 """
 
 from dataclasses import dataclass, field
@@ -45,17 +48,18 @@ class StageConfig:
 
 
 def surrogate_stage() -> StageConfig:
-    return StageConfig(name="surrogate", iterations=800, num_steps_per_env=24,
+    return StageConfig(name="surrogate", iterations=625, num_steps_per_env=24,
                        task=TaskConfig(num_envs=512, dense_decay_steps=(3_000_000,
                                                                         7_000_000)))
 
 
 def full_stage() -> StageConfig:
-    # w_l scales the LLC's reward (its sum is ~ 1-2 per LLC step when tracking well) to the
-    # HLC's per-step terms; the dense reward has long decayed in stage 1
+    # w_l: the LLC's weighted reward is ~4 per step, 0.05 brings it to ~0.2, the size of
+    # the goal term's mean (the paper: "similar magnitude"); the dense reward reached 0 in
+    # stage 1 (at 7 M env-steps)
     task = TaskConfig(num_envs=32, world_pool=1, max_boxes=0, dense_decay_steps=(0, 1),
                       world_steps=600, rewards=RewardWeights(llc=0.05))
-    return StageConfig(name="full", task=task, iterations=100, num_steps_per_env=64,
+    return StageConfig(name="full", task=task, iterations=400, num_steps_per_env=64,
                        save_interval=5, ppo=PPOConfig(learning_rate=1e-4),
                        stagger_episode_starts=False)
 

@@ -98,7 +98,9 @@ def train_hlc(stage: str, runs: Path = RUNS, out: Path = OUT, iterations: int | 
                          + progress["env_steps"],
                          "wall_clock_s": sum(s["wall_clock_s"] for s in earlier)
                          + progress["wall_clock_s"],
-                         "stages": [*earlier, record]})
+                         "stages": [*earlier, record],
+                         # where a resumed run of this stage goes on from (runs.py)
+                         "runs": progress["runs"], "started_at": progress["started_at"]})
 
     return train_in_chunks(runner, cfg, run_dir, out, export, stage, seed, None, 0,
                            max_wall_s)

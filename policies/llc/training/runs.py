@@ -89,8 +89,8 @@ def save_training_state(runner, out: Path, cfg, stage: str) -> None:
     path.with_suffix(".json").write_text(json.dumps({
         "kind": "rsl-rl training state", "policy_checkpoint": out.name, "stage": stage,
         "iterations_done": runner.current_learning_iteration + 1, "config": asdict(cfg),
-        "resume": "a new stage in policies/llc/training/recipe.py whose source is this "
-                  "stage starts from this file"}, indent=1, default=str) + "\n")
+        "resume": "a later stage of the recipe whose source is this stage starts from this "
+                  "file"}, indent=1, default=str) + "\n")
 
 
 def stage_record(checkpoint: Path) -> dict:
