@@ -23,6 +23,7 @@ from app.main import create_app
 from app.services import Services
 from frontend.scene import NODE_LIFT
 from frontend.view import DashboardView
+from tests import pinhole
 from tests.navsite import free_port, service_settings
 
 pytestmark = pytest.mark.browser
@@ -52,16 +53,7 @@ def ground_point(px: float, py: float) -> np.ndarray:
 
 
 def to_pixel(point) -> tuple[float, float]:
-    forward = (LOOK_AT - CAMERA) / np.linalg.norm(LOOK_AT - CAMERA)
-    right = np.cross(forward, [0.0, 0.0, 1.0])
-    right /= np.linalg.norm(right)
-    up = np.cross(right, forward)
-    rel = np.asarray(point, dtype=float) - CAMERA
-    depth = rel @ forward
-    w, h = VIEWPORT
-    t = math.tan(FOV / 2)
-    x, y = rel @ right / (depth * t * w / h), rel @ up / (depth * t)
-    return (x + 1) / 2 * w, (1 - y) / 2 * h
+    return pinhole.to_pixel(point, CAMERA, LOOK_AT, VIEWPORT, FOV)
 
 
 class Dashboard:

@@ -23,6 +23,7 @@ from app.mission_states import FINAL
 from app.services import Services
 from app.settings import Settings
 from frontend.view import DashboardView
+from tests import pinhole
 from tests.navsite import free_port, serving
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
@@ -38,17 +39,7 @@ GOALS = {59: (-27.5, 5.5), 61: (-33.5, 0.0)}  # node -> where to click (on the n
 
 
 def to_pixel(point) -> tuple[float, float]:
-    """Where a map point shows, for a pinhole camera at CAMERA looking at LOOK_AT."""
-    forward = (LOOK_AT - CAMERA) / np.linalg.norm(LOOK_AT - CAMERA)
-    right = np.cross(forward, [0.0, 0.0, 1.0])
-    right /= np.linalg.norm(right)
-    up = np.cross(right, forward)
-    rel = np.asarray(point, dtype=float) - CAMERA
-    depth = rel @ forward
-    w, h = VIEWPORT
-    t = math.tan(FOV / 2)
-    x, y = rel @ right / (depth * t * w / h), rel @ up / (depth * t)
-    return (x + 1) / 2 * w, (1 - y) / 2 * h
+    return pinhole.to_pixel(point, CAMERA, LOOK_AT, VIEWPORT, FOV)
 
 
 @pytest.fixture
